@@ -1,0 +1,177 @@
+"""Quantities with units in YAML files and on the command line, to SI floats.
+
+Values may carry a unit (``27.5 in``, ``27.5in``, ``95 psi``, ``110000 lbf``,
+``60 kn``, ``2.3e6 slug*ft^2``); bare numbers are SI.  Parsing happens once,
+when a file or option is read; the physics core only sees SI floats.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from functools import lru_cache
+
+from .errors import InputError
+
+#: Physical kinds and their SI unit (the unit every value is converted to).
+SI_UNITS = {
+    "length": "m",
+    "area": "m**2",
+    "volume": "m**3",
+    "force": "N",
+    "pressure": "Pa",
+    "speed": "m/s",
+    "acceleration": "m/s**2",
+    "mass": "kg",
+    "inertia": "kg*m**2",
+    "time": "s",
+    "frequency": "Hz",
+    "angle": "rad",
+    "angular_rate": "rad/s",
+    "density": "kg/m**3",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "moment": "N*m",
+    "dimensionless": "dimensionless",
+}
+
+#: Examples shown in error messages.
+EXAMPLES = {
+    "length": "'27.5 in', '0.7 m', '4 ft'",
+    "area": "'12 in^2', '0.05 m^2'",
+    "volume": "'900 in^3', '0.015 m^3'",
+    "force": "'110000 lbf', '490 kN'",
+    "pressure": "'95 psi', '655 kPa'",
+    "speed": "'60 kn', '30 m/s'",
+    "acceleration": "'1 g0', '9.81 m/s^2'",
+    "mass": "'1500 lb', '680 kg'",
+    "inertia": "'2.3e6 slug*ft^2', '3.1e6 kg*m^2'",
+    "time": "'2 s', '50 ms'",
+    "frequency": "'2.2 Hz'",
+    "angle": "'2 deg', '0.035 rad'",
+    "angular_rate": "'1 deg/s'",
+    "density": "'850 kg/m^3'",
+    "stiffness": "'1e7 N/m', '5.7e4 lbf/in'",
+    "damping": "'1e5 N*s/m'",
+    "moment": "'1e6 N*m', '7e5 lbf*ft'",
+    "dimensionless": "'0.02', '2 %'",
+}
+
+_QUANTITY = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|[+-]?(?:nan|inf|infinity))"
+                       r"(?![\d.])\s*((?:[A-Za-z%°µ].*)?)$", re.IGNORECASE)
+
+
+@lru_cache(maxsize=1)
+def registry():
+    """The shared pint unit registry (built on first use, about 0.2 s)."""
+    import pint
+
+    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    return ureg
+
+
+def _bad(reason, kind, file, key, line):
+    return InputError(f"{reason}; expected a {kind.replace('_', ' ')} such as {EXAMPLES[kind]}"
+                      " (a bare number is SI)", file=file, key=key, line=line)
+
+
+def to_si(value, kind: str, *, file=None, key=None, line=None, default_unit: str | None = None) -> float:
+    """Convert a value from YAML or the command line to an SI float.
+
+    Parameters
+    ----------
+    value : float, int or str
+        A bare number (SI, or ``default_unit`` when given) or a string with a
+        unit, ``"27.5 in"``.
+    kind : str
+        Physical kind, a key of :data:`SI_UNITS`.
+    file, key, line : optional
+        Where the value came from, for the error message.
+    default_unit : str, optional
+        Unit of bare numbers (for example a runway file's ``length_unit``).
+
+    Returns
+    -------
+    float
+        The value in SI units.
+
+    Raises
+    ------
+    InputError
+        Unknown unit, wrong dimension, not a number, NaN or infinity.
+    """
+    if kind not in SI_UNITS:
+        raise ValueError(f"unknown kind {kind!r}")
+    if isinstance(value, bool) or value is None or isinstance(value, (list, dict)):
+        raise _bad(f"got {value!r}, not a quantity", kind, file, key, line)
+    if isinstance(value, (int, float)):
+        number, unit_text = float(value), None
+    else:
+        match = _QUANTITY.match(str(value))
+        if match is None:
+            raise _bad(f"cannot read {value!r} as a number followed by a unit", kind, file, key, line)
+        number, unit_text = float(match.group(1)), match.group(2).strip() or None
+    if not math.isfinite(number):
+        raise _bad(f"got {value!r}, which is not finite", kind, file, key, line)
+    unit_text = unit_text or default_unit
+    if unit_text is None:
+        return number
+    unit = _parse_unit(unit_text, value, kind, file, key, line)
+    target = SI_UNITS[kind]
+    import pint
+
+    try:
+        magnitude = registry().Quantity(number, unit).to(target).magnitude
+    except pint.errors.DimensionalityError:
+        hint = " (lb is a mass: write lbf for a force)" if kind == "force" and unit_text.strip() == "lb" else ""
+        raise _bad(f"{value!r} is a {_dimension_name(unit)}, not a {kind.replace('_', ' ')}{hint}",
+                   kind, file, key, line) from None
+    return float(magnitude)
+
+
+@lru_cache(maxsize=256)
+def _unit(text: str):
+    return registry().parse_units(text.replace("^", "**"))
+
+
+def _parse_unit(text, value, kind, file, key, line):
+    try:
+        return _unit(text)
+    except Exception as exc:  # noqa: BLE001 - pint raises many kinds for a bad unit
+        import pint
+
+        what = f"unknown unit {text!r}" if isinstance(exc, pint.errors.UndefinedUnitError) \
+            else f"{text!r} is not a unit"
+        raise _bad(f"cannot read {value!r} ({what})", kind, file, key, line) from None
+
+
+def _dimension_name(unit) -> str:
+    quantity = registry().Quantity(1.0, unit)
+    for name, si in SI_UNITS.items():
+        try:
+            quantity.to(si)
+            return name.replace("_", " ")
+        except Exception:  # noqa: BLE001 - pint raises several kinds here
+            continue
+    return f"quantity of dimension {quantity.dimensionality}"
+
+
+def check_unit(unit: str, kind: str, *, file=None, key=None, line=None) -> str:
+    """Check that ``unit`` names a unit of ``kind``; return it unchanged."""
+    to_si(f"1 {unit}", kind, file=file, key=key, line=line)
+    return unit
+
+
+#: Display units for tables and plots.
+DISPLAY_UNITS = {
+    "us": {"length": ("in", 1 / 0.0254), "distance": ("ft", 1 / 0.3048), "force": ("lbf", 1 / 4.4482216152605),
+           "pressure": ("psi", 1 / 6894.757293168361), "speed": ("kn", 1 / 0.514444444444),
+           "area": ("in²", 1 / 0.0254 ** 2)},
+    "si": {"length": ("mm", 1000.0), "distance": ("m", 1.0), "force": ("kN", 1e-3),
+           "pressure": ("kPa", 1e-3), "speed": ("m/s", 1.0), "area": ("m²", 1.0)},
+}
+
+
+def display(system: str, kind: str) -> tuple[str, float]:
+    """Label and SI-to-display factor for a display ``system`` ('us' or 'si')."""
+    return DISPLAY_UNITS[system][kind]

@@ -1,0 +1,306 @@
+"""YAML reading with line numbers, and checked access to keys.
+
+Every input file kind (runway, tire, aircraft, scenario) is read through
+:class:`Section`, so that every error names the file, the key path and the
+YAML line, and says what is accepted.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from pathlib import Path
+
+import yaml
+
+from .errors import InputError
+from .units import to_si
+
+_MISSING = object()
+
+
+class LineDict(dict):
+    """A mapping that remembers the YAML line of each key."""
+
+    lines: dict
+    start_line: int | None = None
+
+
+class LineList(list):
+    """A sequence that remembers the YAML line of each item."""
+
+    lines: list
+    start_line: int | None = None
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+def _construct_mapping(loader, node):
+    loader.flatten_mapping(node)
+    result = LineDict()
+    result.lines = {}
+    result.start_line = node.start_mark.line + 1
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        if not isinstance(key, (str, int, float, bool)):
+            raise InputError(f"a mapping key must be a plain name, got {key!r}",
+                             file=getattr(loader, "source_path", None), line=key_node.start_mark.line + 1)
+        key = str(key)
+        if key in result:
+            raise InputError(f"key {key!r} appears twice in the same mapping",
+                             file=getattr(loader, "source_path", None), key=key,
+                             line=key_node.start_mark.line + 1)
+        result[key] = loader.construct_object(value_node, deep=True)
+        result.lines[key] = key_node.start_mark.line + 1
+    return result
+
+
+def _construct_sequence(loader, node):
+    result = LineList(loader.construct_object(child, deep=True) for child in node.value)
+    result.lines = [child.start_mark.line + 1 for child in node.value]
+    result.start_line = node.start_mark.line + 1
+    return result
+
+
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
+
+
+def load_yaml(path, what: str = "file") -> "Section":
+    """Read a YAML file whose top level is a mapping.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    what : str
+        What kind of file this is, for messages ("runway file").
+
+    Returns
+    -------
+    Section
+        The top-level mapping.
+
+    Raises
+    ------
+    InputError
+        Missing or unreadable file, YAML syntax error (with its line), a top
+        level that is not a mapping.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{what} not found", file=str(path)) from None
+    except IsADirectoryError:
+        raise InputError(f"is a directory, expected a {what} (YAML)", file=str(path)) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read {what}: {exc}", file=str(path)) from None
+    loader = _Loader(text)
+    loader.source_path = str(path)
+    try:
+        data = loader.get_single_data()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark is not None else None
+        problem = exc.problem or exc.context or "syntax error"
+        raise InputError(f"YAML syntax error: {problem}", file=str(path), line=line) from None
+    except yaml.YAMLError as exc:
+        raise InputError(f"YAML error: {exc}", file=str(path)) from None
+    finally:
+        loader.dispose()
+    if not isinstance(data, LineDict):
+        raise InputError(f"a {what} must be a YAML mapping of keys to values, got "
+                         f"{type(data).__name__ if data is not None else 'an empty file'}", file=str(path))
+    return Section(data, file=str(path), path="")
+
+
+def _type_name(value) -> str:
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, str):
+        return f"the text {value!r}"
+    if value is None:
+        return "nothing"
+    return repr(value)
+
+
+class Section:
+    """Checked access to one YAML mapping.
+
+    Parameters
+    ----------
+    data : dict
+        The mapping (a :class:`LineDict` when read from a file).
+    file : str
+        The file it came from.
+    path : str
+        Its dotted key path in the file ('' for the top level).
+    """
+
+    def __init__(self, data: dict, file: str | None, path: str = ""):
+        self.data = data
+        self.file = file
+        self.path = path
+        self._used: set[str] = set()
+
+    # -- locations -------------------------------------------------------
+    def keypath(self, key) -> str:
+        return f"{self.path}.{key}" if self.path else str(key)
+
+    def line(self, key=None):
+        lines = getattr(self.data, "lines", {})
+        if key is not None and key in lines:
+            return lines[key]
+        return getattr(self.data, "start_line", None)
+
+    def error(self, key, reason: str) -> InputError:
+        """An :class:`InputError` located at ``key`` of this section."""
+        return InputError(reason, file=self.file, key=self.keypath(key) if key is not None else self.path or None,
+                          line=self.line(key))
+
+    def __contains__(self, key) -> bool:
+        return key in self.data
+
+    def keys(self):
+        return list(self.data.keys())
+
+    # -- structure -------------------------------------------------------
+    def check_keys(self, allowed, required=()) -> None:
+        """Fail on a key that is not in ``allowed`` (with a suggestion) or a missing required one."""
+        allowed = list(allowed)
+        for key in self.data:
+            if key not in allowed:
+                close = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
+                hint = f"; did you mean {close[0]!r}?" if close else f"; accepted keys: {', '.join(allowed)}"
+                raise self.error(key, f"unknown key {key!r}{hint}")
+        for key in required:
+            if key not in self.data:
+                raise self.error(None, f"missing key {key!r}")
+
+    def raw(self, key, default=_MISSING):
+        if key not in self.data:
+            if default is _MISSING:
+                raise self.error(None, f"missing key {self.keypath(key)!r}")
+            return default
+        self._used.add(key)
+        return self.data[key]
+
+    def section(self, key, default=_MISSING) -> "Section":
+        value = self.raw(key, default)
+        if value is default and default is not _MISSING and key not in self.data:
+            return Section(LineDict(), self.file, self.keypath(key)) if default is None else default
+        if not isinstance(value, dict):
+            raise self.error(key, f"expected a mapping of keys to values, got {_type_name(value)}")
+        return Section(value, self.file, self.keypath(key))
+
+    def sections(self, key) -> list["Section"]:
+        """A list of mappings, each as a Section."""
+        items = self.list(key)
+        out = []
+        for i, item in enumerate(items):
+            if not isinstance(item, dict):
+                raise InputError(f"expected a mapping, got {_type_name(item)}", file=self.file,
+                                 key=f"{self.keypath(key)}[{i}]", line=_item_line(items, i))
+            out.append(Section(item, self.file, f"{self.keypath(key)}[{i}]"))
+        return out
+
+    def named_sections(self, key) -> list[tuple[str, "Section"]]:
+        """A mapping of name -> mapping, as (name, Section) pairs in file order."""
+        sub = self.section(key)
+        out = []
+        for name, value in sub.data.items():
+            if not isinstance(value, dict):
+                raise sub.error(name, f"expected a mapping of keys to values, got {_type_name(value)}")
+            out.append((str(name), Section(value, self.file, sub.keypath(name))))
+        return out
+
+    def list(self, key, default=_MISSING) -> list:
+        value = self.raw(key, default)
+        if key not in self.data:
+            return value
+        if not isinstance(value, list):
+            raise self.error(key, f"expected a list, got {_type_name(value)}")
+        return value
+
+    # -- values ----------------------------------------------------------
+    def quantity(self, key, kind: str, default=_MISSING, *, positive=False, nonnegative=False,
+                 default_unit=None) -> float:
+        """A value with a unit, converted to SI; ``default`` may itself carry a unit."""
+        if key not in self.data:
+            if default is _MISSING:
+                raise self.error(None, f"missing key {self.keypath(key)!r} (a {kind.replace('_', ' ')})")
+            if default is None:
+                return None
+            value = to_si(default, kind)
+        else:
+            value = to_si(self.raw(key), kind, file=self.file, key=self.keypath(key), line=self.line(key),
+                          default_unit=default_unit)
+        if positive and not value > 0:
+            raise self.error(key, f"must be greater than zero, got {self.data.get(key, default)!r}")
+        if nonnegative and value < 0:
+            raise self.error(key, f"must not be negative, got {self.data.get(key, default)!r}")
+        return value
+
+    def number(self, key, default=_MISSING, *, positive=False, nonnegative=False, integer=False):
+        """A plain number (no unit)."""
+        value = self.raw(key, default)
+        if key not in self.data:
+            return value
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.error(key, f"expected a number, got {_type_name(value)}")
+        if not math.isfinite(value):
+            raise self.error(key, f"expected a finite number, got {value!r}")
+        if integer and int(value) != value:
+            raise self.error(key, f"expected a whole number, got {value!r}")
+        if positive and not value > 0:
+            raise self.error(key, f"must be greater than zero, got {value!r}")
+        if nonnegative and value < 0:
+            raise self.error(key, f"must not be negative, got {value!r}")
+        return int(value) if integer else float(value)
+
+    def string(self, key, default=_MISSING, choices=None) -> str:
+        value = self.raw(key, default)
+        if key not in self.data:
+            return value
+        if not isinstance(value, str):
+            raise self.error(key, f"expected text, got {_type_name(value)}")
+        if choices is not None and value not in choices:
+            close = difflib.get_close_matches(value, list(choices), n=1, cutoff=0.6)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise self.error(key, f"{value!r} is not one of {', '.join(map(repr, choices))}{hint}")
+        return value
+
+    def boolean(self, key, default=_MISSING) -> bool:
+        value = self.raw(key, default)
+        if key not in self.data:
+            return value
+        if not isinstance(value, bool):
+            raise self.error(key, f"expected true or false, got {_type_name(value)}")
+        return value
+
+    def path_value(self, key, default=_MISSING) -> Path:
+        """A file path, relative to the directory of this file."""
+        value = self.string(key, default)
+        if value is None:
+            return None
+        p = Path(value)
+        if not p.is_absolute() and self.file:
+            p = Path(self.file).parent / p
+        return p
+
+
+def _item_line(items, i):
+    lines = getattr(items, "lines", None)
+    if lines and i < len(lines):
+        return lines[i]
+    return getattr(items, "start_line", None)
+
+
+def item_line(items, i):
+    """YAML line of item ``i`` of a list read by :func:`load_yaml`, or None."""
+    return _item_line(items, i)
