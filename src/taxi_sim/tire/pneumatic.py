@@ -256,7 +256,7 @@ def _evaluate(c, px, pz, xs, zs):
     du_span = du * span
     footprint_area = c.area_scale * (du_span * width_int).sum(axis=1)          # Eqs. 3a, 5, 11
     drag_area = c.area_scale * ((dv * span) * width_int).sum(axis=1)           # Eqs. 3b, 6
-    lost = -c.volume_scale * (du_span * volume_int).sum(axis=1)                # Eqs. 3c, 17
+    lost = 0.0 - c.volume_scale * (du_span * volume_int).sum(axis=1)          # Eqs. 3c, 17
     v_top = np.maximum(v1 + t_lo * dv, v1 + t_hi * dv)
     above = (cut & (span > 0.0) & (v_top > 1e-9)).any(axis=1)
 

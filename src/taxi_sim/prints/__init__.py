@@ -1,0 +1,1 @@
+"""Text output for people: run summaries and tables."""

@@ -1,0 +1,357 @@
+"""The integrator driver: trim, adaptive RK45 with a bounded step, sampled outputs.
+
+:func:`simulate` returns a :class:`RunResult` (times, outputs by topic and
+field, trim, solver statistics, peaks); sinks such as the MCAP writer receive
+the outputs batch by batch while the run goes, so a long run streams.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import RK45
+
+from . import __version__
+from .aircraft import Aircraft, load_aircraft
+from .errors import InputError, SimulationError
+from .model import AircraftModel
+from .outputs import batch, topic_fields
+from .runway import Runway, load_runway
+from .scenario import Scenario
+from .trim import Trim, trim
+
+#: Fraction of the shortest feature or footprint the aircraft may travel in one step.
+STEP_TRAVEL_FRACTION = 1.0
+
+
+@dataclass
+class RunResult:
+    """A finished (or failed) run.
+
+    Attributes
+    ----------
+    times : ndarray
+        Sample times [s].
+    topics : dict
+        Topic -> field -> ndarray, as written to MCAP (empty when not kept).
+    trim : Trim
+    stats : dict
+        steps, rejected steps, rhs_evaluations, tire_calls, cpu_s, wall_s,
+        max_step_s, ...
+    peaks : dict
+        Extremes over the run (see :class:`Peaks`).
+    status : str
+        'ok', 'failed' or 'interrupted'.
+    reason : str
+    """
+
+    scenario: Scenario
+    model: AircraftModel
+    trim: Trim
+    times: np.ndarray
+    topics: dict
+    stats: dict
+    peaks: dict
+    status: str = "ok"
+    reason: str = ""
+    metadata: dict = field(default_factory=dict)
+
+    def __getitem__(self, topic):
+        return self.topics[topic]
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+class Peaks:
+    """Running extremes of the outputs, updated batch by batch (memory flat in duration)."""
+
+    def __init__(self, model):
+        self.model = model
+        self.station = {s: 0.0 for s in model.station_names}
+        self.strut = {s: {"max_vertical_N": -np.inf, "min_vertical_N": np.inf, "max_abs_drag_N": 0.0,
+                          "min_stroke_m": np.inf, "max_stroke_m": -np.inf, "bottomed": False,
+                          "topped_out": False} for s in model.strut_names}
+        self.wheel = {w: {"hop": False, "tire_bottomed": False, "max_vertical_N": 0.0}
+                      for w in model.wheel_names}
+        self.events = []
+
+    def update(self, t, out):
+        from .outputs import _ident
+
+        for s in self.station:
+            a = out["/stations"][f"{_ident(s)}_accel_g"]
+            k = int(np.argmax(np.abs(a)))
+            if abs(a[k]) > abs(self.station[s]):
+                self.station[s] = float(a[k])
+        for s, d in self.strut.items():
+            o = out[f"/strut/{s}"]
+            d["max_vertical_N"] = max(d["max_vertical_N"], float(o["vertical_load_N"].max()))
+            d["min_vertical_N"] = min(d["min_vertical_N"], float(o["vertical_load_N"].min()))
+            d["max_abs_drag_N"] = max(d["max_abs_drag_N"], float(np.abs(o["drag_load_N"]).max()))
+            d["min_stroke_m"] = min(d["min_stroke_m"], float(o["stroke_m"].min()))
+            d["max_stroke_m"] = max(d["max_stroke_m"], float(o["stroke_m"].max()))
+            d["bottomed"] |= bool(o["bottomed"].any())
+            d["topped_out"] |= bool(o["topped_out"].any())
+        for j, (w, d) in enumerate(self.wheel.items()):
+            o = out[f"/wheel/{w}"]
+            hop = ~o["in_contact"]
+            bottomed = o["deflection_m"] > self.model.aircraft.wheels[j].tire.bottoming_deflection
+            if hop.any() and not d["hop"]:
+                self.events.append((float(t[np.argmax(hop)]), w, "wheel hop"))
+            if bottomed.any() and not d["tire_bottomed"]:
+                self.events.append((float(t[np.argmax(bottomed)]), w, "tire bottoming"))
+            d["hop"] |= bool(hop.any())
+            d["tire_bottomed"] |= bool(bottomed.any())
+            d["max_vertical_N"] = max(d["max_vertical_N"], float(o["vertical_load_N"].max()))
+
+    def as_dict(self) -> dict:
+        return {"stations_accel_g": dict(self.station), "struts": self.strut, "wheels": self.wheel,
+                "events": [{"t_s": t, "component": c, "event": e} for t, c, e in self.events]}
+
+
+def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[float, float]:
+    """Largest step [s] that cannot jump over a feature shorter than the footprint.
+
+    Dormand-Prince stages sit at 0, 1/5, 3/10, 4/5, 8/9 and 1 of a step, so
+    no gap between them exceeds half a step.  Keeping the travel per step
+    below the shortest feature (a run of equal slope in the traversed part of
+    the profile) and below the shortest static footprint means every feature
+    is seen by at least two stages of the step that crosses it.
+
+    Returns
+    -------
+    max_step : float [s]
+    length : float
+        The controlling length [m].
+    """
+    lengths = []
+    x0 = model.start_x + model.wheel_offset_x.min() - model.outside_radius.max()
+    x1 = model.start_x + model.speed * duration + model.outside_radius.max()
+    sides = {id(model.runway.left): model.runway.left, id(model.runway.right): model.runway.right}
+    for prof in sides.values():
+        x, z = prof.x, prof.z
+        dx = np.diff(x)
+        keep = dx > 0
+        if keep.any():
+            slope = np.where(keep, np.diff(z) / np.where(keep, dx, 1.0), np.inf)
+            # runs of equal slope between breaks (a change of slope or a vertical face)
+            brk = np.concatenate([[True], ~np.isclose(slope[1:], slope[:-1], rtol=1e-9, atol=1e-12) | ~keep[1:]
+                                  | ~keep[:-1], [True]])
+            edges = x[np.flatnonzero(brk)]
+            seg = np.diff(edges)
+            mid = 0.5 * (edges[1:] + edges[:-1])
+            inside = (seg > 0) & (edges[1:] > x0) & (edges[:-1] < x1)
+            if inside.any():
+                lengths.append(seg[inside].min())
+    d = trim_.tire_deflection
+    footprint = 2.0 * np.sqrt(np.maximum(2.0 * model.outside_radius * d - d * d, 0.0))
+    lengths.append(footprint.min() if footprint.min() > 0 else model.outside_radius.min())
+    length = float(min(lengths))
+    return max(STEP_TRAVEL_FRACTION * length / model.speed, 1e-6), length
+
+
+def build_model(scenario: Scenario, tire_model: str | None = None, aircraft: Aircraft | None = None,
+                runway: Runway | None = None, **model_options) -> AircraftModel:
+    """Load the scenario's aircraft and runway (once) and build the model."""
+    aircraft = aircraft or load_aircraft(scenario.aircraft)
+    runway = runway or load_runway(scenario.runway)
+    check_start(scenario, aircraft, runway)
+    return AircraftModel(aircraft, runway, tire_model or scenario.tire_model, scenario.speed,
+                         scenario.start_x, **model_options)
+
+
+def check_start(scenario: Scenario, aircraft: Aircraft, runway: Runway) -> None:
+    """The gear must be on the profile at the start, and the nose gear at the end."""
+    nose = aircraft.nose_strut.x
+    x_first, x_last = runway.extent
+    behind = min(s.x for s in aircraft.struts) - nose
+    r = max(w.tire.outside_radius for w in aircraft.wheels)
+    where = dict(file=scenario.path or None, key="start_x")
+    if scenario.start_x + behind - r < x_first:
+        raise InputError(f"the rearmost gear starts at runway x = {scenario.start_x + behind:.2f} m, before the "
+                         f"profile's first vertex at {x_first:.2f} m; start_x must be at least "
+                         f"{x_first - behind + r:.2f} m", **where)
+    end = scenario.start_x + scenario.speed * scenario.duration
+    if end + r > x_last:
+        raise InputError(f"the nose gear would reach runway x = {end:.2f} m, past the profile's last vertex at "
+                         f"{x_last:.2f} m; shorten the duration or start earlier", **where)
+
+
+def simulate(scenario: Scenario, *, tire_model: str | None = None, model: AircraftModel | None = None,
+             sinks=(), keep: bool = True, progress=None) -> RunResult:
+    """Run a scenario.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    tire_model : str, optional
+        Overrides the scenario's.
+    model : AircraftModel, optional
+        A model already built (for repeated runs).
+    sinks : sequence
+        Objects with ``start(model, trim, topics, metadata)``, ``write(times, outputs)`` and
+        ``finish(status, reason, metadata)`` (the MCAP writer's adapter).
+    keep : bool
+        Keep the outputs in memory (False for long runs that stream).
+    progress : callable, optional
+        Called as ``progress(t, duration)`` after each step.
+
+    Returns
+    -------
+    RunResult
+        ``status`` is 'failed' with ``reason`` when the run stopped on a
+        fault (the sinks are finished either way); KeyboardInterrupt finishes
+        the sinks as 'interrupted' and is re-raised.
+    """
+    cpu0, wall0 = time.process_time(), time.perf_counter()
+    model = model or build_model(scenario, tire_model)
+    tr = trim(model)
+    cpu_trim = time.process_time() - cpu0
+    n = model.n
+    y0 = np.concatenate([tr.position, np.zeros(n)])
+    max_step, length = step_bound(model, tr, scenario.duration)
+    if scenario.max_step is not None:
+        max_step = min(max_step, scenario.max_step)
+    topics = topic_fields(model)
+    metadata = run_metadata(scenario, model, tr, max_step, length)
+    for s in sinks:
+        s.start(model, tr, topics, metadata)
+
+    rate = scenario.output_rate
+    n_samples = int(np.floor(scenario.duration * rate + 1e-9)) + 1
+    sample_t = np.arange(n_samples) / rate
+    kept = []
+    peaks = Peaks(model)
+    model.counters.rhs_evaluations = model.counters.tire_calls = model.counters.output_evaluations = 0
+    status, reason, fault = "ok", "", None
+    steps = 0
+    next_sample = 0
+    cpu1 = time.process_time()
+    solver = None
+    try:
+        solver = RK45(model.rhs, 0.0, y0, scenario.duration, max_step=max_step, rtol=scenario.rtol,
+                      atol=scenario.atol)
+        next_sample = _emit(model, tr, sample_t, next_sample, 0.0, lambda tt: y0[:, None] + 0 * tt,
+                            sinks, kept if keep else None, peaks, final=False)
+        while solver.status == "running":
+            msg = solver.step()
+            steps += 1
+            if solver.status == "failed":
+                raise SimulationError(f"the integrator failed: {msg}", time=solver.t)
+            if not np.all(np.isfinite(solver.y)):
+                raise SimulationError("the state became non-finite (diverging)", time=solver.t,
+                                      component=_bad_component(model, solver.y))
+            dense = solver.dense_output()
+            next_sample = _emit(model, tr, sample_t, next_sample, solver.t, dense, sinks,
+                                kept if keep else None, peaks, final=solver.status == "finished")
+            if progress is not None:
+                progress(solver.t, scenario.duration)
+    except SimulationError as exc:
+        status, reason, fault = "failed", str(exc), exc
+    except KeyboardInterrupt:
+        status, reason = "interrupted", "interrupted by the user (SIGINT)"
+        stats = _stats(model, steps, solver, cpu1, cpu_trim, wall0, max_step, length, n_samples, next_sample)
+        for s in sinks:
+            s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
+        raise
+    stats = _stats(model, steps, solver, cpu1, cpu_trim, wall0, max_step, length, n_samples, next_sample)
+    for s in sinks:
+        s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
+    times, outs = _concat(kept, sample_t[:next_sample]) if keep else (sample_t[:next_sample], {})
+    result = RunResult(scenario, model, tr, times, outs, stats, peaks.as_dict(), status, reason, metadata)
+    result.fault = fault
+    return result
+
+
+def _stats(model, steps, solver, cpu1, cpu_trim, wall0, max_step, length, n_samples, written):
+    c = model.counters
+    return {"steps": steps, "rhs_evaluations": c.rhs_evaluations, "tire_calls": c.tire_calls,
+            "output_samples": written, "output_samples_planned": n_samples,
+            "cpu_s": time.process_time() - cpu1, "trim_cpu_s": cpu_trim, "wall_s": time.perf_counter() - wall0,
+            "max_step_s": max_step, "step_length_m": length, "t_end_s": float(solver.t) if solver else 0.0}
+
+
+def _emit(model, tr, sample_t, k, t_now, dense, sinks, kept, peaks, final):
+    """Write the samples up to t_now (all remaining ones when final)."""
+    end = len(sample_t) if final else int(np.searchsorted(sample_t, t_now, side="right"))
+    if end <= k:
+        return k
+    ts = sample_t[k:end]
+    Y = np.asarray(dense(ts)).T.reshape(len(ts), -1)
+    out = batch(model, tr.position, ts, Y)
+    _check_faults(model, ts, out)
+    out.pop("_surface_above_axle")
+    peaks.update(ts, out)
+    for s in sinks:
+        s.write(ts, out)
+    if kept is not None:
+        kept.append(out)
+    return end
+
+
+#: Limits past which a run stops with a fault.
+STROKE_OVERTRAVEL = 0.05     # fraction of the stroke beyond the bottoming stop
+WHEEL_FAR_OFF = 1.0          # axle this far [m] above its tire's reach of the ground
+
+
+def _check_faults(model, ts, out):
+    for i, s in enumerate(model.strut_names):
+        stroke = out[f"/strut/{s}"]["stroke_m"]
+        limit = model.strut.stroke[i] * (1 + STROKE_OVERTRAVEL)
+        if stroke.max() > limit:
+            k = int(np.argmax(stroke > limit))
+            raise SimulationError(f"strut bottomed through its stop (stroke {stroke[k]:.3f} m, full stroke "
+                                  f"{model.strut.stroke[i]:.3f} m)", time=float(ts[k]), component=f"strut {s}")
+    above = out["_surface_above_axle"]
+    for j, w in enumerate(model.wheel_names):
+        o = out[f"/wheel/{w}"]
+        tire = model.aircraft.wheels[j].tire
+        d = o["deflection_m"]
+        limit = tire.bottomed_deflection + 0.5 * (tire.outside_radius - tire.bottomed_deflection)
+        if d.max() > limit or above[:, j].any():
+            k = int(np.argmax((d > limit) | above[:, j]))
+            raise SimulationError(f"tire deflection {d[k]:.3f} m beyond its physical limit {limit:.3f} m "
+                                  "(the runway reaches the wheel rim)" if not above[k, j] else
+                                  "the runway surface is above the axle", time=float(ts[k]), component=f"wheel {w}")
+        if d.min() < -WHEEL_FAR_OFF:
+            k = int(np.argmin(d))
+            raise SimulationError(f"wheel far off the ground ({-d[k]:.2f} m clear): the state is diverging",
+                                  time=float(ts[k]), component=f"wheel {w}")
+
+
+def _bad_component(model, y):
+    bad = np.flatnonzero(~np.isfinite(y)) % model.n
+    names = ["heave", "pitch", "roll"] + [f"mode {m}" for m in model.mode_names] + \
+        [f"strut {s} unsprung mass" for s in model.strut_names]
+    return names[int(bad[0])] if bad.size else None
+
+
+def _concat(kept, times):
+    if not kept:
+        return times, {}
+    out = {}
+    for topic in kept[0]:
+        out[topic] = {f: np.concatenate([k[topic][f] for k in kept]) for f in kept[0][topic]}
+    return times, out
+
+
+def run_metadata(scenario, model, tr, max_step, length) -> dict:
+    """What a file needs to explain itself."""
+    ac = model.aircraft
+    return {
+        "program": {"name": "taxi-sim", "version": __version__},
+        "scenario": {"name": scenario.name, "path": scenario.path, "speed_mps": scenario.speed,
+                     "start_x_m": scenario.start_x, "duration_s": scenario.duration,
+                     "tire_model": model.tire_model, "output_rate_hz": scenario.output_rate,
+                     "rtol": scenario.rtol, "atol": scenario.atol, "max_step_s": max_step,
+                     "step_length_m": length},
+        "aircraft": {"name": ac.name, "path": ac.path, "mass_kg": ac.mass, "struts": model.strut_names,
+                     "wheels": model.wheel_names, "modes": model.mode_names, "states": 2 * model.n},
+        "runway": {"name": model.runway.name, "path": str(model.runway.path or ""),
+                   "obstacles_m": [list(o) for o in model.runway.left.obstacles()]},
+        "trim": tr.as_dict(model),
+    }
