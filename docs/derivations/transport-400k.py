@@ -38,7 +38,7 @@ IN, FT, LB, LBF, PSI = 0.0254, 0.3048, 0.45359237, 4.4482216152605, 6894.7572931
 G0 = 9.80665
 KN = 1852.0 / 3600.0
 SLUG_FT2 = 1.3558179483314004
-P_ATM = 14.7 * PSI               # ambient pressure of the strut law (DESIGN: p_atm)
+P_ATM = 101325.0                 # p_atm of the strut law (taxi_sim.aircraft uses 101,325 Pa)
 
 # Design figures of the generic aircraft that are not keys of the file format.
 FUSELAGE_LENGTH = 150 * FT       # DESIGN.md: "fuselage ~150 ft"
@@ -317,8 +317,7 @@ def derive_modes(ac, struts):
     rigid[0::2] = 1.0
     airframe_mass = rigid @ M @ rigid
     pitch = np.zeros(2 * len(nodes))
-    s_cg_af = (W * (-x_cg) - sum(unsprung[n] * (-s.x) for n, s in struts.items())) / (W - sum(unsprung.values())) \
-        * 1.0
+    s_cg_af = (W * (-x_cg) - sum(unsprung[n] * (-s.x) for n, s in struts.items())) / (W - sum(unsprung.values()))
     pitch[0::2] = nodes - s_cg_af
     pitch[1::2] = 1.0
     Iyy_model = pitch @ M @ pitch
@@ -416,8 +415,13 @@ def derive_modes(ac, struts):
         m["struts"] = {k: v * scale for k, v in m["struts"].items()}
         m["stations"] = {k: v * scale for k, v in m["stations"].items()}
         m["generalized_mass"] = float(scale ** 2 * (m["phi"] @ m["M"] @ m["phi"]))
+    nodal = {}
+    for name in ("fuselage-bending-1", "fuselage-bending-2"):
+        w = out[name]["phi"][0::2]
+        crossings = np.nonzero(np.sign(w[1:]) != np.sign(w[:-1]))[0]
+        nodal[name] = [nodes[i] - w[i] * (nodes[i + 1] - nodes[i]) / (w[i + 1] - w[i]) for i in crossings]
     summary = dict(airframe_mass=airframe_mass, systems=systems, s_wing=s_wing, Iyy=Iyy_model,
-                   Ixx=Ixx_model, kw=kw_scale, kf=kf_scale)
+                   Ixx=Ixx_model, ei_wing_root=kw_scale, ei_fuselage=kf_scale, nodes=nodal)
     return out, summary
 
 
@@ -509,6 +513,16 @@ def main(argv=None):
         r.info(f"{n} ground load", f"{loads[n] / LBF:,.0f} lbf; oleo (less unsprung {s.mu * G0 / LBF:,.0f} lbf) "
                f"{(loads[n] - s.mu * G0) / LBF:,.0f} lbf")
 
+    # parked loads of a rigid airframe on equal-stiffness struts: oleo loads linear in x and y
+    # (the least-norm set that balances weight, pitch and roll), a second static load case
+    names = list(struts)
+    A = np.vstack([np.ones(len(names)), [struts[n].x - x_cg for n in names], [struts[n].y for n in names]])
+    sprung = W - sum(s.mu for s in struts.values()) * G0
+    lin = A.T @ np.linalg.solve(A @ A.T, np.array([sprung, 0.0, 0.0]))
+    loads_linear = {n: f for n, f in zip(names, lin)}     # oleo loads
+    r.check("nose-gear share of static weight, oleo loads linear in x (%)",
+            100 * (loads_linear["nose"] + nose.mu * G0) / W, 6, 12, "{:.2f}")
+
     # ---------------- struts
     for label, s in (("Nose strut", nose), ("Main strut (main-left-1; all six are identical)", struts["main-left-1"])):
         r.head(label)
@@ -524,6 +538,15 @@ def main(argv=None):
             r.info("unsprung weight", f"{s.mu * G0 / LBF:.0f} lbf")
         r.check("static stroke / stroke", ss / s.stroke, 2 / 3, 0.85, "{:.3f}")
         r.info("static stroke", f"{ss / IN:.2f} in")
+        group = [n for n in names if (n == "nose") == (s is nose)]
+        fl = [loads_linear[n] for n in group]
+        cases = (("least", min(fl)), ("most", max(fl))) if len(fl) > 1 else (("the only strut", fl[0]),)
+        for what, f_ in cases:
+            ss_ = s.static_stroke(f_)
+            r.check(f"static stroke / stroke, oleo loads linear in x ({what}, {f_ / LBF:,.0f} lbf)",
+                    ss_ / s.stroke, 2 / 3, 0.85, "{:.3f}")
+            r.check(f"air pressure at static, oleo loads linear in x ({what}) (psi gauge)",
+                    (s.air_pressure_abs(ss_) - P_ATM) / PSI, 1500, 2000, "{:.0f}")
         r.check("air pressure at static load (psi gauge)", p_static / PSI, 1500, 2000, "{:.0f}")
         r.info("static : extended absolute pressure", f"{s.air_pressure_abs(ss) / s.air_pressure_abs(0):.2f}")
         r.check("air volume left at full stroke (in^3)", (s.V0 - s.Aa * s.stroke) / IN ** 3, 1, 1e9, "{:.0f}",
@@ -541,17 +564,35 @@ def main(argv=None):
         r.check("discharge coefficient", s.Cd, 0.6, 1.0, "{:.2f}", "sharp..rounded orifice")
 
     # ---------------- tires
-    r.head("Tires (flat-surface curve: this script's implementation of the paper's equations)")
+    r.head("Tires (flat-surface curve of the paper's equations: taxi_sim.tire.pneumatic when importable, else this script's own)")
     try:
-        import taxi_sim.tire.pneumatic  # noqa: F401
-        r.info("taxi_sim.tire.pneumatic", "importable; its API is not used here, compare by hand")
+        from taxi_sim.tire.params import load_tire
+        from taxi_sim.tire.pneumatic import PneumaticTire
     except ImportError:
-        r.info("taxi_sim.tire.pneumatic", "not importable yet: curve from this script only")
+        PneumaticTire = None
+        r.info("taxi_sim.tire.pneumatic", "not importable: curve from this script only")
+
+    def project_deflection(t, load):
+        """Static deflection from taxi_sim.tire.pneumatic's flat-surface curve (bisection)."""
+        model = PneumaticTire(load_tire(t.path))
+        lo, hi = 0.0, t.Bb
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if model.flat_curve(mid).vertical[0] < load else (lo, mid)
+        return 0.5 * (lo + hi)
+
     for label, s in (("main", struts["main-left-1"]), ("nose", nose)):
         t = s.tires[0]
         per = loads[s.name] / len(s.tires)
         d = t.deflection(per)
         dl = t.deflection(per, linear=True)
+        if PneumaticTire is not None:
+            dp = project_deflection(t, per)
+            r.info(f"{label} tire static deflection, taxi_sim.tire.pneumatic", f"{dp / IN:.3f} in "
+                   f"(this script {d / IN:.3f} in)")
+            r.check(f"{label} tire static deflection, taxi_sim / this script", dp / d, 0.99, 1.01, "{:.4f}",
+                    "two implementations of the paper agree")
+            d = dp
         r.info(f"{label} tire {t.name}", f"C_V {t.Cv:.4f}, W_t {t.Wt / IN:.2f} in (W_t/R0 {t.Wt / t.R0:.3f}), "
                f"C_b {t.Cb / (LBF / IN ** 2):,.0f} lbf/in^2; static load {per / LBF:,.0f} lbf per tire")
         r.check(f"{label} tire Bb > Bt and Lb > Lt", float(t.Bb > t.Bt and t.Lb > t.Lt), 1, 1, "{:.0f}", "data sheet")
@@ -627,6 +668,10 @@ def main(argv=None):
     r.info("airframe (sprung) mass", f"{m_af / LB:,.0f} lb = gross less {m_unsprung / LB:,.0f} lb unsprung")
     r.info("lumped-mass model", f"systems {summary['systems']:,.0f} lb, wing CG {summary['s_wing'] / FT:.1f} ft aft of "
            f"the datum, Iyy {summary['Iyy'] / SLUG_FT2:.3g} slug ft^2, Ixx {summary['Ixx'] / SLUG_FT2:.3g} slug ft^2")
+    r.info("beam stiffness", f"wing EI at the side of body {summary['ei_wing_root']:.3g} N m^2 (~chord^3 outboard), "
+           f"fuselage EI {summary['ei_fuselage']:.3g} N m^2 over the wing (40 % at the ends)")
+    for name, xs_nodes in summary["nodes"].items():
+        r.info(f"{name} nodes", ", ".join(f"{v / FT:.0f} ft" for v in xs_nodes) + " aft of the datum")
     r.check("file Iyy / lumped-model Iyy", Iyy / summary["Iyy"], 0.85, 1.15, "{:.3f}", "cross-check, estimate")
     r.check("file Ixx / lumped-model Ixx", Ixx / summary["Ixx"], 0.85, 1.15, "{:.3f}", "cross-check, estimate")
     r.check("drag moment arm, cg height - main axle height (ft)",
@@ -699,7 +744,6 @@ def main(argv=None):
                     -1, -1, "{:.0f}", "opposite")
 
     r.head("Modal response compared with the rigid response (info): acceleration per unit force")
-    xp, yp = q(ac["stations"]["pilot"]["x"], "length"), q(ac["stations"]["pilot"].get("y", 0), "length")
     for fname, fstruts, sname in (("nose strut", ["nose"], "pilot"), ("all main struts", [s.name for s in mains], "pilot"),
                                   ("all main struts", [s.name for s in mains], "cg")):
         xs_ = q(ac["stations"][sname]["x"], "length")
@@ -712,7 +756,6 @@ def main(argv=None):
             modal = sum(md["shape"]["struts"][k] for k in fstruts) / n_ * md["shape"]["stations"][sname] / gm
             parts.append(f"{name} {modal / rigid:+.2f}")
         r.info(f"{fname} -> {sname}", f"rigid {rigid * 1e6:.3f} (m/s^2 per MN); modal/rigid: " + ", ".join(parts))
-    W_main = sum(loads[s.name] for s in mains)
     for name, md in ac["modes"].items():
         f = q(md["frequency"], "frequency")
         gm = q(md["generalized_mass"], "mass")

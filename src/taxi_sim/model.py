@@ -77,11 +77,16 @@ class AircraftModel:
         self.S = np.array([shape_row(x - ac.cg_x, y - ac.cg_y,
                                      [m.station_shape.get(name, 0.0) for m in ac.modes])
                            for name, (x, y) in ac.stations.items()]).reshape(len(ac.stations), self.n_air)
-        self.mass_air = np.concatenate([[ac.mass, ac.pitch_inertia, ac.roll_inertia],
+        self.unsprung_mass = np.array([s.unsprung_mass for s in ac.struts])
+        # The gross weight includes the unsprung masses; the airframe carries the rest.
+        self.sprung_mass = ac.mass - self.unsprung_mass.sum()
+        if not self.sprung_mass > 0:
+            raise InputError("the unsprung weights of the struts add up to more than the gross weight",
+                             file=ac.path or None, key="struts")
+        self.mass_air = np.concatenate([[self.sprung_mass, ac.pitch_inertia, ac.roll_inertia],
                                         [m.generalized_mass for m in ac.modes]])
         self.omega = np.array([2 * np.pi * m.frequency for m in ac.modes])
         self.zeta = np.array([m.damping_ratio for m in ac.modes]) if damping else np.zeros(nm)
-        self.unsprung_mass = np.array([s.unsprung_mass for s in ac.struts])
 
         # Wheels.
         self.wheel_strut = np.array([ac.strut_index(w.strut) for w in ac.wheels])
@@ -127,9 +132,8 @@ class AircraftModel:
         parked loads are those of a rigid airframe on equal-stiffness struts
         (loads linear in strut x and y), which balance weight, pitch and roll.
         """
-        ac = self.aircraft
         A = np.vstack([np.ones(self.n_struts), self.T[:, 1], self.T[:, 2]])
-        airframe_weight = ac.mass * G0
+        airframe_weight = self.sprung_mass * G0
         rhs = np.array([airframe_weight, 0.0, 0.0])
         loads = A.T @ np.linalg.lstsq(A @ A.T, rhs, rcond=None)[0]
         return loads
@@ -225,7 +229,7 @@ class AircraftModel:
 
         # Airframe generalized forces.
         q_air = f_strut @ self.T
-        q_air[:, 0] += self.lift - self.aircraft.mass * G0
+        q_air[:, 0] += self.lift - self.sprung_mass * G0
         drag_arm = air[:, :1] - zw                       # CG height above each axle
         q_air[:, 1] += self.aero_moment + self.pitch_damping * air_v[:, 1] - (fu * drag_arm).sum(axis=1)
         q_air[:, 3:] -= self.modal_static_force
@@ -287,7 +291,7 @@ class AircraftModel:
         n, na = self.n, self.n_air
         pos, vel = y[:, :n], y[:, n:]
         ke = 0.5 * (vel[:, :na] ** 2 * self.mass_air).sum(axis=1) + 0.5 * (vel[:, na:] ** 2 * self.unsprung_mass).sum(axis=1)
-        pe = self.aircraft.mass * G0 * pos[:, 0] + (self.unsprung_mass * G0 * pos[:, na:]).sum(axis=1)
+        pe = self.sprung_mass * G0 * pos[:, 0] + (self.unsprung_mass * G0 * pos[:, na:]).sum(axis=1)
         q = pos[:, 3:na]
         pe += 0.5 * (self.mass_air[3:] * self.omega ** 2 * q ** 2).sum(axis=1) + q @ self.modal_static_force
         za = pos[:, :na] @ self.T.T

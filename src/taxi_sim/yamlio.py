@@ -38,22 +38,28 @@ class _Loader(yaml.SafeLoader):
 
 
 def _construct_mapping(loader, node):
+    explicit = sum(1 for k, _ in node.value if k.tag != "tag:yaml.org,2002:merge")
     loader.flatten_mapping(node)
+    merged = len(node.value) - explicit  # flatten_mapping puts merged (<<) entries first
     result = LineDict()
     result.lines = {}
     result.start_line = node.start_mark.line + 1
-    for key_node, value_node in node.value:
+    for index, (key_node, value_node) in enumerate(node.value):
         key = loader.construct_object(key_node, deep=True)
         if not isinstance(key, (str, int, float, bool)):
             raise InputError(f"a mapping key must be a plain name, got {key!r}",
                              file=getattr(loader, "source_path", None), line=key_node.start_mark.line + 1)
         key = str(key)
-        if key in result:
+        if index < merged and key in result:
+            continue  # the first merged mapping wins among merged ones
+        if key in result and index >= merged and result.lines.get(key, -1) < 0:
+            pass  # an explicit key overrides a merged one
+        elif key in result:
             raise InputError(f"key {key!r} appears twice in the same mapping",
                              file=getattr(loader, "source_path", None), key=key,
                              line=key_node.start_mark.line + 1)
         result[key] = loader.construct_object(value_node, deep=True)
-        result.lines[key] = key_node.start_mark.line + 1
+        result.lines[key] = key_node.start_mark.line + 1 if index >= merged else -(key_node.start_mark.line + 1)
     return result
 
 
@@ -155,7 +161,7 @@ class Section:
     def line(self, key=None):
         lines = getattr(self.data, "lines", {})
         if key is not None and key in lines:
-            return lines[key]
+            return abs(lines[key])
         return getattr(self.data, "start_line", None)
 
     def error(self, key, reason: str) -> InputError:

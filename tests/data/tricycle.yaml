@@ -23,7 +23,7 @@ struts:
     stroke: 16 in
     piston_area: 20 in^2
     air_volume_extended: 500 in^3
-    air_pressure_extended: 200 psi
+    air_pressure_extended: 300 psi
     hydraulic_area: 25 in^2
     orifice_area: 0.5 in^2
   main-left:

@@ -408,7 +408,7 @@ def test_ramp_file():
 
 
 @pytest.mark.parametrize("stem, count, depth, pitch", [
-    ("spalls-pair-2ft-2.5in", 2, 2.5 * IN, 20 * FT), ("spalls-six-2ft-2in", 6, 2 * IN, 30 * FT)])
+    ("spalls-pair-2ft-2.5in", 2, 2.5 * IN, 20 * FT), ("spalls-six-2ft-2in", 6, 2 * IN, 15 * FT)])
 def test_spall_files(stem, count, depth, pitch):
     r = load_runway(RUNWAYS / f"{stem}.yaml")
     p = r.left

@@ -1,0 +1,142 @@
+"""`taxi-sim run` end to end: the MCAP file, its schema and metadata, the summary, failures."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from taxi_sim import load_scenario, read_mcap, simulate
+from taxi_sim.cli import main
+from taxi_sim.sinks import McapSink
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
+
+
+def test_mcap_round_trip_matches_the_result(tmp_path):
+    sc = load_scenario(DATA / "scenario-bump.yaml").with_(duration=0.8, output_rate=250.0)
+    out = tmp_path / "run.mcap"
+    r = simulate(sc, sinks=[McapSink(out)])
+    m = read_mcap(out)
+    assert m.status == "ok" and r.ok
+    assert set(m.topics) == set(r.topics)
+    np.testing.assert_array_equal(m["/stations"]["t"], r.times)
+    for topic in ("/airframe", "/stations", "/strut/nose", "/wheel/main-left-o"):
+        for field, values in r[topic].items():
+            np.testing.assert_array_equal(m[topic][field], values, err_msg=f"{topic} {field}")
+    # each topic's schema lists exactly its fields, with JSON types
+    for topic, fields in r.topics.items():
+        props = m.schemas[topic]["properties"]
+        assert set(props) == set(fields)
+        for f, v in fields.items():
+            expected = "boolean" if v.dtype == bool else "number"
+            assert props[f]["type"] == expected, (topic, f)
+    # the file explains itself
+    for name in ("program", "scenario", "aircraft", "runway", "trim", "run_status"):
+        assert name in m.metadata
+    assert json.loads(m.metadata["scenario"]["speed_mps"]) == pytest.approx(sc.speed)
+    trim = json.loads(m.metadata["trim"]["struts"])
+    assert trim["nose"]["force_N"] > 0
+    stats = json.loads(m.metadata["run_status"]["stats"])
+    assert stats["rhs_evaluations"] == r.stats["rhs_evaluations"] > 0
+    assert stats["tire_calls"] == 6 * stats["rhs_evaluations"]
+    names = set(m.attachments)
+    assert {"scenario/scenario-bump.yaml", "aircraft/tricycle.yaml", "tires/tire-c130.yaml",
+            "runway/bump-6x3in.yaml"} <= names
+    assert b"outside_radius" in m.attachments["tires/tire-c130.yaml"]
+
+
+def test_log_time_is_simulated_time_in_nanoseconds(tmp_path):
+    from mcap.reader import make_reader
+
+    sc = load_scenario(DATA / "scenario-flat.yaml").with_(duration=0.1, output_rate=100.0)
+    out = tmp_path / "flat.mcap"
+    simulate(sc, sinks=[McapSink(out)])
+    with open(out, "rb") as f:
+        reader = make_reader(f)
+        times = [msg.log_time for _, ch, msg in reader.iter_messages(topics=["/stations"])]
+        summary = reader.get_summary()
+    assert times == [int(round(k * 1e7)) for k in range(11)]
+    assert {c.compression for c in summary.chunk_indexes} == {"zstd"}
+
+
+def test_cli_run_writes_mcap_and_prints_summary(tmp_path, capsys):
+    out = tmp_path / "b.mcap"
+    code = main(["run", str(DATA / "scenario-bump.yaml"), "--output", str(out), "--rate", "100 Hz"])
+    text = capsys.readouterr().out
+    assert code == 0
+    assert out.exists() and read_mcap(out).status == "ok"
+    for word in ("pilot", "0.4 g", "nose", "main-left", "stroke", "Tire bottoming", "Wheel hop", "steps",
+                 "evaluations", "CPU time"):
+        assert word in text, word
+    # spring override
+    code = main(["run", str(DATA / "scenario-bump.yaml"), "--output", str(out), "--tire-model", "spring",
+                 "--quiet", "--rate", "100 Hz"])
+    assert code == 0 and capsys.readouterr().out == ""
+    assert read_mcap(out).metadata["scenario"]["tire_model"] == "spring"
+
+
+def test_cli_run_subprocess_exit_codes(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((DATA / "scenario-flat.yaml").read_text().replace("speed: 60 kn", "speed: 60 furlongz")
+                   .replace("tricycle.yaml", str(DATA / "tricycle.yaml"))
+                   .replace("../../runways/flat.yaml", str(ROOT / "runways" / "flat.yaml")))
+    p = subprocess.run([sys.executable, "-c", "from taxi_sim.cli import main; raise SystemExit(main())", "run",
+                        str(bad), "--output", str(tmp_path / "x.mcap")], capture_output=True, text=True)
+    assert p.returncode == 2
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and "bad.yaml" in lines[0] and "speed" in lines[0] and "furlongz" in lines[0]
+    assert "Traceback" not in p.stderr
+
+
+@pytest.mark.parametrize("change,key", [
+    (("speed: 60 kn", "speed: -5 kn"), "speed"),
+    (("speed: 60 kn", "speed: 60 in"), "speed"),
+    (("duration: 0.5 s", "duration: 0.5 m"), "duration"),
+    (("tire_model: pneumatic", "tire_model: pnuematic"), "tire_model"),
+    (("start_x: 100 m", "start_x: 1 m"), "start_x"),
+    (("start_x: 100 m", "start_x: 2995 m"), "start_x"),
+    (("aircraft: tricycle.yaml", "aircraft: nothere.yaml"), "aircraft"),
+    (("duration: 0.5 s", "duraton: 0.5 s"), "duraton"),
+    (("output: {rate: 200 Hz}", "output: {rate: 0 Hz}"), "rate"),
+])
+def test_bad_scenario_input_exits_2_with_one_line(tmp_path, capsys, change, key):
+    text = (DATA / "scenario-flat.yaml").read_text().replace(*change)
+    text = text.replace("tricycle.yaml", str(DATA / "tricycle.yaml")).replace(
+        "../../runways/flat.yaml", str(ROOT / "runways" / "flat.yaml"))
+    bad = tmp_path / "scenario.yaml"
+    bad.write_text(text)
+    code = main(["run", str(bad), "--output", str(tmp_path / "x.mcap")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2
+    assert len(err) == 1 and "scenario.yaml" in err[0] and key in err[0], err
+    assert not (tmp_path / "x.mcap").exists()
+
+
+def test_failed_run_exits_1_and_the_file_says_why(tmp_path, capsys):
+    text = (DATA / "tricycle.yaml").read_text().replace("    stroke: 16 in\n",
+                                                      "    stroke: 16 in\n    stop_stiffness: 2.0e5 N/m\n", 1)
+    (tmp_path / "soft.yaml").write_text(text)
+    (tmp_path / "tire-c130.yaml").write_text((DATA / "tire-c130.yaml").read_text())
+    sc = (DATA / "scenario-bump.yaml").read_text().replace("tricycle.yaml", str(tmp_path / "soft.yaml")).replace(
+        "../../runways/bump-6x3in.yaml", str(DATA / "bump-10ft-8in.yaml")).replace("speed: 60 kn", "speed: 20 m/s")
+    (tmp_path / "s.yaml").write_text(sc)
+    out = tmp_path / "fail.mcap"
+    code = main(["run", str(tmp_path / "s.yaml"), "--output", str(out)])
+    captured = capsys.readouterr()
+    assert code == 1
+    assert "bottomed through its stop" in captured.err
+    m = read_mcap(out)
+    assert m.status == "failed" and "strut nose" in m.reason
+    assert 0.1 < m["/stations"]["t"][-1] < 1.2
+
+
+def test_check_command(capsys):
+    files = [str(DATA / "scenario-bump.yaml"), str(DATA / "tricycle.yaml"), str(DATA / "tire-c130.yaml"),
+             str(ROOT / "runways" / "flat.yaml")]
+    assert main(["check", *files]) == 0
+    out = capsys.readouterr().out
+    assert out.count(": ok") == 4
