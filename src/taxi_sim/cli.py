@@ -128,16 +128,23 @@ def cmd_excursion(args) -> int:
 
     lf, ff = display(args.units, "force")
     lx, fx = display(args.units, "length")
-    print(f"Excursion of {tire.name} over {runway.name}: {len(x)} axle positions from {x0 * fx:.2f} to "
+    say = _say(args.csv)
+    say(f"Excursion of {tire.name} over {runway.name}: {len(x)} axle positions from {x0 * fx:.2f} to "
           f"{x1 * fx:.2f} {lx}, axle at {h * fx:.2f} {lx}")
     for name, res in results.items():
         mark = "*" if name == args.model else " "
-        print(f" {mark}{name:<10} vertical {res.vertical.min() * ff:>10,.0f} .. {res.vertical.max() * ff:>10,.0f} {lf}"
+        say(f" {mark}{name:<10} vertical {res.vertical.min() * ff:>10,.0f} .. {res.vertical.max() * ff:>10,.0f} {lf}"
               f"   drag {res.drag.min() * ff:>10,.0f} .. {res.drag.max() * ff:>10,.0f} {lf}")
     for path in (args.csv, args.plot):
         if path and path != "-":
-            print(f"  wrote {path}")
+            say(f"  wrote {path}")
     return 0
+
+
+def _say(csv_path):
+    """Print for people: to stderr when the CSV goes to stdout."""
+    stream = sys.stderr if csv_path == "-" else sys.stdout
+    return lambda text: print(text, file=stream)
 
 
 def _write_csv(path, header, cols):
@@ -181,15 +188,16 @@ def cmd_load_deflection(args) -> int:
 
     lf, ff = display(args.units, "force")
     lx, fx = display(args.units, "length")
-    print(f"Flat-surface load-deflection of {tire.name}, 0 to {top * fx:.2f} {lx}:")
+    say = _say(args.csv)
+    say(f"Flat-surface load-deflection of {tire.name}, 0 to {top * fx:.2f} {lx}:")
     for dd, label in ((tire.bottoming_deflection, "B_t"), (tire.bottomed_deflection, "B_b")):
         if dd <= top:
             f = PneumaticTire(tire).flat_curve([dd]).vertical[0]
-            print(f"  at {label} = {dd * fx:.2f} {lx}: {f * ff:,.0f} {lf}")
-    print(f"  spring table: " + ", ".join(f"({a * fx:.2f} {lx}, {b * ff:,.0f} {lf})" for a, b in spring.table))
+            say(f"  at {label} = {dd * fx:.2f} {lx}: {f * ff:,.0f} {lf}")
+    say("  spring table: " + ", ".join(f"({a * fx:.2f} {lx}, {b * ff:,.0f} {lf})" for a, b in spring.table))
     for path in (args.csv, args.plot):
         if path and path != "-":
-            print(f"  wrote {path}")
+            say(f"  wrote {path}")
     return 0
 
 

@@ -277,6 +277,37 @@ def test_surface_above_the_axle_names_the_runway_file(capsys):
     assert_one_line_error(rc, out, err, "--axle-height", BUMP.name)
 
 
+@pytest.mark.xfail(strict=True, reason="cli.py cmd_excursion checks the surface height only at vertices and axle "
+                                       "positions, not inside the tire circle; the kernel's surface_above_axle "
+                                       "flag is ignored")
+def test_surface_above_the_axle_between_vertices(capsys, tmp_path):
+    # A 2-m rise over 1 m starting under the last axle position: no vertex of the rise is
+    # within R0 of any axle position, but the surface crosses axle height 0.3 m ahead of
+    # the axle, inside the tire circle.
+    steep = tmp_path / "steep.yaml"
+    steep.write_text("length_unit: m\npoints: [[0, 0], [100, 0], [101, 2], [200, 2]]\n", encoding="utf-8")
+    rc, out, err = run_cli(capsys, "excursion", TIRE, steep, "--axle-height", "23.5 in", "--from", "99 m",
+                           "--to", "100 m", "--step", "0.05 m")
+    assert_one_line_error(rc, out, err, "--axle-height", "above the axle")
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["excursion", TIRE, BUMP, "--from", "99 m", "--to", "101 m", "--step", "1 in"], "--axle-height"),
+    (["excursion", TIRE, BUMP, "--axle-height", "23.5 in", "--from", "99 m", "--to", "101 m", "--step", "1 in",
+      "--model", "springs"], "--model"),
+    (["load-deflection", TIRE], "--to"),
+    (["excursion", TIRE], "runway"),
+])
+def test_missing_or_invalid_option_is_an_argparse_error(capsys, argv, needle):
+    # argparse prints the usage and then one error line; exit status 2, no traceback
+    with pytest.raises(SystemExit) as exc:
+        main([str(a) for a in argv])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert needle in err.strip().splitlines()[-1]
+
+
 def test_csv_into_a_missing_folder(capsys, tmp_path):
     target = tmp_path / "no-such-folder" / "out.csv"
     rc, out, err = run_cli(capsys, *excursion_argv({}, ["--csv", target]))

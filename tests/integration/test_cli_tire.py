@@ -167,8 +167,6 @@ def test_side_selects_the_profile_of_a_one_sided_runway(capsys, tmp_path):
     assert np.ptp(right[:, 2]) == 0.0  # the right side is level
 
 
-@pytest.mark.xfail(strict=True, reason="cli.py prints the summary to stdout after the CSV when --csv is '-' "
-                                       "(see the integration report)")
 def test_excursion_csv_to_stdout_is_pure_csv(capsys):
     rc, out, err = run_cli(capsys, "excursion", TIRE, RUNWAYS / "bump-6x3in.yaml", "--axle-height", AXLE,
                            "--from", "99.5 m", "--to", "100.5 m", "--step", "0.1 m", "--csv", "-")
@@ -176,6 +174,16 @@ def test_excursion_csv_to_stdout_is_pure_csv(capsys):
     lines = out.strip().splitlines()
     assert lines[0] == EXCURSION_HEADER
     assert len(lines) == 1 + 11  # header and one row per position, nothing else
+    assert "Excursion of" in err  # the summary for people goes to stderr instead
+
+
+def test_load_deflection_csv_to_stdout_is_pure_csv(capsys):
+    rc, out, err = run_cli(capsys, "load-deflection", TIRE, "--to", "14 in", "--step", "0.2 in", "--csv", "-")
+    assert rc == 0
+    lines = out.strip().splitlines()
+    assert lines[0].startswith(LOAD_DEFLECTION_HEADER_START)
+    assert len(lines) == 1 + 71
+    assert "Flat-surface load-deflection" in err
 
 
 # --------------------------------------------------------------------------

@@ -36,3 +36,9 @@ class TireLoads(NamedTuple):
     deflection: np.ndarray
     in_contact: np.ndarray
     surface_above_axle: np.ndarray
+
+
+def loads_from_rows(out) -> TireLoads:
+    """TireLoads from a compiled kernel's (11, n) output rows."""
+    return TireLoads(out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8],
+                     out[9] > 0.5, out[10] > 0.5)

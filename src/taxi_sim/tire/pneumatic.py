@@ -23,7 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .closed_forms import flat_half_chord, volume_constant
-from .loads import TireLoads
+from . import kernels
+from .loads import TireLoads, loads_from_rows
 from .params import TireParameters
 
 # 3-point Gauss-Legendre nodes and weights on [0, 1].
@@ -143,7 +144,8 @@ class PneumaticTireSet:
 
     model = "pneumatic"
 
-    def __init__(self, tires):
+    def __init__(self, tires, jit: bool = True):
+        self.jit = jit
         self.tires = list(tires)
         c = [t.constants for t in self.tires]
         self.coefficients = _Coefficients.build(
@@ -169,8 +171,17 @@ class PneumaticTireSet:
         -------
         TireLoads
         """
-        return pneumatic_kernel(self.coefficients, profile_x, profile_z,
-                                np.asarray(axle_x, dtype=float), np.asarray(axle_z, dtype=float))
+        xs = np.ascontiguousarray(axle_x, dtype=float)
+        zs = np.ascontiguousarray(axle_z, dtype=float)
+        if kernels.ENABLED and self.jit:
+            c = self.coefficients if len(xs) == len(self.coefficients.R0) else \
+                self.coefficients.take(np.zeros(len(xs), dtype=int))
+            out = np.empty((kernels.N_ROWS, len(xs)))
+            kernels.pneumatic_kernel(profile_x, profile_z, xs, zs, c.R0, c.rb, c.area_scale, c.volume_scale,
+                                     c.force_scale, c.p_abs0, c.p_amb, c.p_carcass, MAX_LOST_VOLUME_FRACTION,
+                                     GAMMA, out)
+            return loads_from_rows(out)
+        return pneumatic_kernel(self.coefficients, profile_x, profile_z, xs, zs)
 
     def flat(self, deflection) -> TireLoads:
         """Flat-surface loads at ``deflection`` (one per wheel, or one value for a single tire)."""

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .loads import TireLoads
+from . import kernels
+from .loads import TireLoads, loads_from_rows
 from .params import TireParameters
 
 #: Number of linear parts of the fitted curve.
@@ -107,7 +108,8 @@ class SpringTireSet:
 
     model = "spring"
 
-    def __init__(self, tires):
+    def __init__(self, tires, jit: bool = True):
+        self.jit = jit
         self.tires = list(tires)
         k = max(len(t.table) for t in self.tires)
         d = np.empty((len(self.tires), k))
@@ -139,8 +141,13 @@ class SpringTireSet:
 
     def evaluate(self, profile_x, profile_z, axle_x, axle_z) -> TireLoads:
         """Loads of every wheel: deflection at the point under the axle, drag = load x slope."""
-        xs = np.asarray(axle_x, dtype=float)
-        zs = np.asarray(axle_z, dtype=float)
+        xs = np.ascontiguousarray(axle_x, dtype=float)
+        zs = np.ascontiguousarray(axle_z, dtype=float)
+        if kernels.ENABLED and self.jit and len(xs) == len(self.tires):
+            out = np.empty((kernels.N_ROWS, len(xs)))
+            kernels.spring_kernel(profile_x, profile_z, xs, zs, self.outside_radius, self.nodes_d, self.nodes_f,
+                                  self.slopes, out)
+            return loads_from_rows(out)
         i = np.searchsorted(profile_x, xs, side="right") - 1
         np.clip(i, 0, profile_x.shape[0] - 2, out=i)
         x0, z0 = profile_x[i], profile_z[i]

@@ -1,0 +1,46 @@
+"""The compiled tire kernels against the numpy reference kernels."""
+
+import numpy as np
+import pytest
+
+from taxi_sim.tire import PneumaticTire, SpringTire, TireParameters, kernels
+from taxi_sim.tire.pneumatic import PneumaticTireSet
+from taxi_sim.tire.spring import SpringTireSet
+
+pytestmark = pytest.mark.skipif(not kernels.ENABLED, reason="numba not available or TAXI_SIM_JIT=0")
+
+C130 = TireParameters.c130()
+NOSE = TireParameters(0.508, 9.65e5, 1.0e5, 0.24, 2.9e5, 0.25, 3.3e5, name="nose")
+rng = np.random.default_rng(7)
+
+
+def random_profile():
+    dx = rng.choice([0.0, 0.005, 0.05, 0.2], size=60, p=[0.2, 0.1, 0.4, 0.3]) * rng.uniform(0.2, 1, 60)
+    x = np.cumsum(np.concatenate([[0.0], dx])) - 3.0
+    z = np.cumsum(rng.normal(0, 0.01, 61))
+    z -= z.max()
+    return np.concatenate([[x[0] - 1e4], x, [x[-1] + 1e4]]), np.concatenate([[z[0]], z, [z[-1]]])
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_pneumatic_kernel_equals_reference(seed):
+    px, pz = random_profile()
+    tires = [PneumaticTire(C130), PneumaticTire(NOSE)] * 100
+    xs = rng.uniform(-4, 4, 200)
+    zs = np.array([t.outside_radius for t in tires]) - rng.uniform(-0.05, 0.4, 200)
+    fast = PneumaticTireSet(tires, jit=True).evaluate(px, pz, xs, zs)
+    ref = PneumaticTireSet(tires, jit=False).evaluate(px, pz, xs, zs)
+    assert ref.in_contact.sum() > 50 and (ref.bottoming_vertical > 0).sum() > 5
+    for field in ref._fields:
+        np.testing.assert_allclose(getattr(fast, field), getattr(ref, field), rtol=1e-11, atol=1e-9, err_msg=field)
+
+
+def test_spring_kernel_equals_reference():
+    px, pz = random_profile()
+    tires = [SpringTire(C130), SpringTire(NOSE)] * 50
+    xs = rng.uniform(-4, 4, 100)
+    zs = np.array([t.outside_radius for t in tires]) - rng.uniform(-0.05, 0.4, 100)
+    fast = SpringTireSet(tires, jit=True).evaluate(px, pz, xs, zs)
+    ref = SpringTireSet(tires, jit=False).evaluate(px, pz, xs, zs)
+    for field in ref._fields:
+        np.testing.assert_allclose(getattr(fast, field), getattr(ref, field), rtol=1e-12, atol=1e-9, err_msg=field)
