@@ -304,9 +304,10 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("files", nargs="+")
     c.set_defaults(func=cmd_check)
 
-    from . import cli_extra
+    from . import cli_benchmark, cli_extra
 
     cli_extra.add_commands(sub)
+    cli_benchmark.add_benchmark_command(sub)
     return p
 
 

@@ -1,5 +1,5 @@
-"""Sub-commands that stand on the run: plot and benchmark (registered by :mod:`taxi_sim.cli`)."""
+"""Sub-commands that stand on the run: plot (registered by :mod:`taxi_sim.cli`)."""
 
 
 def add_commands(sub) -> None:
-    """Add the post-processing sub-commands to the parser (none yet)."""
+    """Add the post-processing sub-commands to the parser."""
