@@ -1,5 +1,71 @@
-"""Sub-commands that stand on the run: plot (registered by :mod:`taxi_sim.cli`)."""
+"""Sub-commands that stand on the run: plot and benchmark (registered by :mod:`taxi_sim.cli`)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+PLOT_EPILOG = """\
+default panels (one column, shared time axis):
+  (a) pilot-station and CG incremental vertical acceleration [g], +-0.4 g comfort band
+  (b) nose gear vertical load            (c) most loaded main strut's vertical load
+  (d) drag loads of those two struts     (e) strokes of those two struts
+  Each run has its own colour (pneumatic blue, spring red); the times the nose and
+  main gear axles are over each runway obstacle are shaded.
+
+signal patterns (--signals): shell-style globs over 'topic.field' names, quoted:
+  '/stations.pilot_accel_g'   '/strut/*.force_N'   '*vertical_load_N'   '/wheel/nose-*.in_contact'
+  One panel per distinct field name; units follow the field name's suffix
+  (_N force, _m length, _g, _Pa pressure, _mps speed, _rad angle in deg).
+
+examples:
+  taxi-sim run scenarios/benchmark-60kt-spalls-pair.yaml -o p.mcap
+  taxi-sim run scenarios/benchmark-60kt-spalls-pair.yaml --tire-model spring -o s.mcap
+  taxi-sim plot p.mcap s.mcap -o spalls-pair.png
+  taxi-sim plot p.mcap --units si -o spalls-pair-si.pdf
+  taxi-sim plot p.mcap s.mcap --signals '/strut/*.vertical_load_N' '/stations.*' -o loads.svg
+
+See docs/plots.md."""
 
 
 def add_commands(sub) -> None:
     """Add the post-processing sub-commands to the parser."""
+    add_plot_command(sub)
+
+
+# -- plot -------------------------------------------------------------------
+def add_plot_command(sub) -> None:
+    """Register ``taxi-sim plot``."""
+    p = sub.add_parser(
+        "plot", help="time histories of one or more runs (MCAP files), overlaid, to PNG, PDF or SVG",
+        description="Plot the time histories of one or more taxi-sim runs read back from their MCAP files, "
+                    "overlaid on shared axes (for example the pneumatic and the spring run of a scenario). "
+                    "A run that failed or did not finish is plotted up to where it stopped, with its status "
+                    "in the title.",
+        epilog=PLOT_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("runs", nargs="+", metavar="RUN.mcap", help="MCAP files written by 'taxi-sim run'")
+    p.add_argument("--signals", nargs="+", action="extend", metavar="PATTERN",
+                   help="plot these 'topic.field' glob patterns instead of the default panels "
+                        "(put the run files first)")
+    p.add_argument("--output", "-o", metavar="OUT",
+                   help="figure to write, .png, .pdf or .svg (default: <first run's name>.png in the "
+                        "current folder)")
+    p.add_argument("--units", choices=("us", "si"), default="us",
+                   help="us: lbf, in, psi (default); si: kN, mm, kPa. Time in s, accelerations in g")
+    p.add_argument("--label", dest="labels", action="append", metavar="TEXT",
+                   help="legend label of a run, once per run in order (default: '<scenario> (<tire model>)')")
+    p.add_argument("--title", help="figure title (default: scenario, runway, speed and aircraft)")
+    p.set_defaults(func=cmd_plot)
+
+
+def cmd_plot(args) -> int:
+    from .plots.timehistory import check_output, load_runs, plot_runs
+
+    out = Path(args.output) if args.output else Path(f"{Path(args.runs[0]).stem}.png")
+    check_output(out)  # before reading the runs: a bad name fails at once
+    runs = load_runs(args.runs)
+    info = plot_runs(runs, out, signals=args.signals, units=args.units, labels=args.labels,
+                     title=args.title)
+    print(f"wrote {info['path']} ({len(info['panels'])} panels, {info['lines']} lines, "
+          f"{len(runs)} run{'s' if len(runs) != 1 else ''})")
+    return 0

@@ -70,11 +70,16 @@ def batch(model, trim_position, t, Y):
     dict
         Topic -> field -> ndarray (B,).
     """
-    n, na = model.n, model.n_air
-    pos, vel = Y[:, :n], Y[:, n:]
-    acc, p = model.evaluate(t, pos, vel, details=True)
+    acc, p = model.evaluate(t, Y[:, :model.n], Y[:, model.n:], details=True)
     model.counters.output_evaluations += len(t)
     model.counters.tire_calls -= len(t) * model.n_wheels  # outputs are not state evaluations
+    return assemble(model, trim_position, t, Y, p)
+
+
+def assemble(model, trim_position, t, Y, p):
+    """Outputs by topic and field from the parts of an evaluation (see :meth:`AircraftModel.evaluate`)."""
+    n, na = model.n, model.n_air
+    pos, vel = Y[:, :n], Y[:, n:]
     rel = pos - trim_position
     out = {}
     air = {"heave_m": rel[:, 0], "pitch_rad": rel[:, 1], "roll_rad": rel[:, 2], "heave_rate_mps": vel[:, 0],

@@ -17,7 +17,7 @@ from . import __version__
 from .aircraft import Aircraft, load_aircraft
 from .errors import InputError, SimulationError
 from .model import AircraftModel
-from .outputs import batch, topic_fields
+from .outputs import assemble, batch, topic_fields
 from .runway import Runway, load_runway
 from .scenario import Scenario
 from .trim import Trim, trim
@@ -182,7 +182,7 @@ def check_start(scenario: Scenario, aircraft: Aircraft, runway: Runway) -> None:
 
 
 def simulate(scenario: Scenario, *, tire_model: str | None = None, model: AircraftModel | None = None,
-             sinks=(), keep: bool = True, progress=None) -> RunResult:
+             sinks=(), keep: bool = True, progress=None, integrator: str = "auto") -> RunResult:
     """Run a scenario.
 
     Parameters
@@ -198,7 +198,12 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     keep : bool
         Keep the outputs in memory (False for long runs that stream).
     progress : callable, optional
-        Called as ``progress(t, duration)`` after each step.
+        Called as ``progress(t, duration)`` as the run goes.
+    integrator : {'auto', 'compiled', 'scipy'}
+        'compiled': the fused compiled right-hand side and Dormand-Prince
+        stepper (:mod:`taxi_sim.compiled`); 'scipy': ``scipy.integrate.RK45``
+        on the numpy right-hand side (the reference); 'auto': compiled when
+        numba is there.
 
     Returns
     -------
@@ -207,6 +212,12 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         fault (the sinks are finished either way); KeyboardInterrupt finishes
         the sinks as 'interrupted' and is re-raised.
     """
+    from . import compiled
+
+    if integrator == "auto":
+        integrator = "compiled" if compiled.ENABLED and _jit_enabled() else "scipy"
+    if integrator not in ("compiled", "scipy"):
+        raise ValueError(f"integrator must be 'auto', 'compiled' or 'scipy', not {integrator!r}")
     cpu0, wall0 = time.process_time(), time.perf_counter()
     model = model or build_model(scenario, tire_model)
     tr = trim(model)
@@ -218,6 +229,7 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         max_step = min(max_step, scenario.max_step)
     topics = topic_fields(model)
     metadata = run_metadata(scenario, model, tr, max_step, length)
+    metadata["scenario"]["integrator"] = integrator
     for s in sinks:
         s.start(model, tr, topics, metadata)
 
@@ -228,69 +240,155 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     peaks = Peaks(model)
     model.counters.rhs_evaluations = model.counters.tire_calls = model.counters.output_evaluations = 0
     status, reason, fault = "ok", "", None
-    steps = 0
-    next_sample = 0
+    written = 0
     cpu1 = time.process_time()
-    solver = None
+    stepper = (_CompiledStepper if integrator == "compiled" else _ScipyStepper)(
+        model, tr, y0, scenario, max_step, sample_t)
     try:
-        solver = RK45(model.rhs, 0.0, y0, scenario.duration, max_step=max_step, rtol=scenario.rtol,
-                      atol=scenario.atol)
-        next_sample = _emit(model, tr, sample_t, next_sample, 0.0, lambda tt: y0[:, None] + 0 * tt,
-                            sinks, kept if keep else None, peaks, final=False)
-        while solver.status == "running":
-            msg = solver.step()
-            steps += 1
-            if solver.status == "failed":
-                raise SimulationError(f"the integrator failed: {msg}", time=solver.t)
-            if not np.all(np.isfinite(solver.y)):
-                raise SimulationError("the state became non-finite (diverging)", time=solver.t,
-                                      component=_bad_component(model, solver.y))
-            dense = solver.dense_output()
-            next_sample = _emit(model, tr, sample_t, next_sample, solver.t, dense, sinks,
-                                kept if keep else None, peaks, final=solver.status == "finished")
+        for ts, Y, parts in stepper.batches():
+            out = assemble(model, tr.position, ts, Y, parts) if parts is not None else batch(model, tr.position, ts, Y)
+            written += len(ts)
+            _check_faults(model, ts, out)
+            out.pop("_surface_above_axle")
+            peaks.update(ts, out)
+            for s in sinks:
+                s.write(ts, out)
+            if keep:
+                kept.append(out)
             if progress is not None:
-                progress(solver.t, scenario.duration)
+                progress(float(ts[-1]), scenario.duration)
     except SimulationError as exc:
         status, reason, fault = "failed", str(exc), exc
     except KeyboardInterrupt:
         status, reason = "interrupted", "interrupted by the user (SIGINT)"
-        stats = _stats(model, steps, solver, cpu1, cpu_trim, wall0, max_step, length, n_samples, next_sample)
+        stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written)
         for s in sinks:
             s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
         raise
-    stats = _stats(model, steps, solver, cpu1, cpu_trim, wall0, max_step, length, n_samples, next_sample)
+    stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written)
     for s in sinks:
         s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
-    times, outs = _concat(kept, sample_t[:next_sample]) if keep else (sample_t[:next_sample], {})
+    times, outs = _concat(kept, sample_t[:written]) if keep else (sample_t[:written], {})
     result = RunResult(scenario, model, tr, times, outs, stats, peaks.as_dict(), status, reason, metadata)
     result.fault = fault
     return result
 
 
-def _stats(model, steps, solver, cpu1, cpu_trim, wall0, max_step, length, n_samples, written):
-    c = model.counters
-    return {"steps": steps, "rhs_evaluations": c.rhs_evaluations, "tire_calls": c.tire_calls,
+def _jit_enabled() -> bool:
+    from .tire import kernels
+
+    return kernels.ENABLED
+
+
+class _ScipyStepper:
+    """scipy.integrate.RK45 stepping the numpy right-hand side (the reference path)."""
+
+    def __init__(self, model, tr, y0, scenario, max_step, sample_t):
+        self.model, self.y0, self.sample_t = model, y0, sample_t
+        self.scenario, self.max_step = scenario, max_step
+        self.steps = 0
+        self.t = 0.0
+
+    def batches(self):
+        sc = self.scenario
+        solver = RK45(self.model.rhs, 0.0, self.y0, sc.duration, max_step=self.max_step, rtol=sc.rtol,
+                      atol=sc.atol)
+        yield self.sample_t[:1], self.y0[None, :].copy(), None
+        k = 1
+        while solver.status == "running":
+            msg = solver.step()
+            self.steps += 1
+            self.t = solver.t
+            if solver.status == "failed":
+                raise SimulationError(f"the integrator failed: {msg}", time=solver.t)
+            if not np.all(np.isfinite(solver.y)):
+                raise SimulationError("the state became non-finite (diverging)", time=solver.t,
+                                      component=_bad_component(self.model, solver.y))
+            end = len(self.sample_t) if solver.status == "finished" else \
+                int(np.searchsorted(self.sample_t, solver.t, side="right"))
+            if end > k:
+                ts = self.sample_t[k:end]
+                yield ts, np.asarray(solver.dense_output()(ts)).T.reshape(len(ts), -1), None
+                k = end
+
+    def counts(self):
+        c = self.model.counters
+        return self.steps, c.rhs_evaluations, c.tire_calls
+
+
+class _CompiledStepper:
+    """The compiled Dormand-Prince stepper on the fused right-hand side (taxi_sim.compiled)."""
+
+    CHUNK_SAMPLES = 250
+    CHUNK_STEPS = 200
+
+    def __init__(self, model, tr, y0, scenario, max_step, sample_t):
+        from . import compiled
+
+        self.c = compiled
+        self.model, self.sample_t, self.scenario, self.max_step = model, sample_t, scenario, max_step
+        self.P = compiled.pack(model)
+        self.y = y0.copy()
+        self.f = np.empty_like(y0)
+        self.wbuf = np.empty((compiled.N_ROWS, model.n_wheels))
+        self.sbuf = np.empty((len(compiled.STRUT_ROWS), model.n_struts))
+        self.K = np.empty((7, len(y0)))
+        self.counters = np.zeros(3, dtype=np.int64)
+        self.t = 0.0
+
+    def batches(self):
+        c, sc, m = self.c, self.scenario, self.model
+        c.rhs(0.0, self.y, self.P, self.f, self.wbuf, self.sbuf)
+        h = c.initial_step(0.0, self.y, self.f, sc.duration, self.max_step, sc.rtol, sc.atol, self.P,
+                           self.wbuf, self.sbuf)
+        self.counters[1] = 2
+        yield self._parts(self.sample_t[:1], self.y[None, :].copy())
+        per_step = int(np.ceil(self.max_step * sc.output_rate)) + 2
+        Y = np.empty((self.CHUNK_SAMPLES + per_step, len(self.y)))
+        k, status, t = 1, 0, 0.0
+        while status == 0:
+            t, h, k_new, written, status = c.dopri5(
+                t, self.y, self.f, h, sc.duration, sc.rtol, sc.atol, self.max_step, self.P, self.sample_t, k, Y,
+                self.CHUNK_SAMPLES, self.CHUNK_STEPS, self.counters, self.wbuf, self.sbuf, self.K, c.DP_A, c.DP_B,
+                c.DP_C, c.DP_E, c.DP_P)
+            self.t = t
+            if written:
+                yield self._parts(self.sample_t[k:k_new], Y[:written].copy())
+            k = k_new
+            if status == -1:
+                raise SimulationError("the step size fell below the smallest step the time can resolve", time=t)
+            if status == -2:
+                raise SimulationError("the state became non-finite (diverging)", time=t,
+                                      component=_bad_component(m, np.where(np.isfinite(self.y), self.y, np.nan)))
+
+    def _parts(self, ts, Y):
+        c, m = self.c, self.model
+        B = len(ts)
+        acc = np.empty((B, m.n))
+        w = np.empty((B, c.N_ROWS, m.n_wheels))
+        s = np.empty((B, len(c.STRUT_ROWS), m.n_struts))
+        c.batch_outputs(ts, Y, self.P, acc, w, s)
+        from .tire.loads import TireLoads
+
+        rows = [w[:, k, :] for k in range(c.N_ROWS)]
+        tire = TireLoads(*(r.ravel() for r in rows[:9]), rows[9].ravel() > 0.5, rows[10].ravel() > 0.5)
+        parts = {name: s[:, i, :] for i, name in enumerate(c.STRUT_ROWS)}
+        parts.update(wheel_x=(m.start_x + m.speed * ts)[:, None] + m.wheel_offset_x, wheel_z=Y[:, m.n_air:m.n][:, m.wheel_strut],
+                     tire=tire, tire_vertical=rows[0], tire_drag=rows[1], station_accel=acc[:, :m.n_air] @ m.S.T)
+        m.counters.output_evaluations += B
+        return ts, Y, parts
+
+    def counts(self):
+        steps, evals = int(self.counters[0]), int(self.counters[1])
+        return steps, evals, evals * self.model.n_wheels
+
+
+def _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written):
+    steps, evals, tire_calls = stepper.counts()
+    return {"steps": steps, "rhs_evaluations": evals, "tire_calls": tire_calls,
             "output_samples": written, "output_samples_planned": n_samples,
             "cpu_s": time.process_time() - cpu1, "trim_cpu_s": cpu_trim, "wall_s": time.perf_counter() - wall0,
-            "max_step_s": max_step, "step_length_m": length, "t_end_s": float(solver.t) if solver else 0.0}
-
-
-def _emit(model, tr, sample_t, k, t_now, dense, sinks, kept, peaks, final):
-    """Write the samples up to t_now (all remaining ones when final)."""
-    end = len(sample_t) if final else int(np.searchsorted(sample_t, t_now, side="right"))
-    if end <= k:
-        return k
-    ts = sample_t[k:end]
-    Y = np.asarray(dense(ts)).T.reshape(len(ts), -1)
-    out = batch(model, tr.position, ts, Y)
-    _check_faults(model, ts, out)
-    out.pop("_surface_above_axle")
-    peaks.update(ts, out)
-    for s in sinks:
-        s.write(ts, out)
-    if kept is not None:
-        kept.append(out)
-    return end
+            "max_step_s": max_step, "step_length_m": length, "t_end_s": float(stepper.t)}
 
 
 #: Limits past which a run stops with a fault.

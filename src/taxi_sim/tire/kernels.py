@@ -36,144 +36,139 @@ _GL_W0 = 5.0 / 18.0
 _GL_W1 = 8.0 / 18.0
 
 
-@njit(cache=True, fastmath=False)
+@njit(cache=True, inline="always")
+def pneumatic_one(px, pz, x_s, z_s, r0, rbw, area_scale, volume_scale, force_scale, p_abs0, p_amb, p_carcass,
+                  max_lost, gamma):
+    """One wheel of the pneumatic model; returns the N_ROWS values (see tire.pneumatic for the equations)."""
+    last = px.shape[0] - 2
+    inv = 1.0 / r0
+    lo = np.searchsorted(px, x_s - r0, side="right") - 1
+    hi = np.searchsorted(px, x_s + r0, side="right") - 1
+    lo = min(max(lo, 0), last)
+    hi = min(max(hi, 0), last)
+    rb2 = rbw * rbw
+    av = 0.0
+    au = 0.0
+    lost_int = 0.0
+    fbv_n = 0.0
+    fbu_n = 0.0
+    dmin2 = math.inf
+    above = False
+    for j in range(lo, hi + 1):
+        u1 = (px[j] - x_s) * inv
+        v1 = (pz[j] - z_s) * inv
+        du = (px[j + 1] - x_s) * inv - u1
+        dv = (pz[j + 1] - z_s) * inv - v1
+        dd = du * du + dv * dv
+        pd = u1 * du + v1 * dv
+        pp = u1 * u1 + v1 * v1
+        if dd <= 0.0:
+            if pp < dmin2:
+                dmin2 = pp
+            continue
+        ts = min(max(-pd / dd, 0.0), 1.0)
+        ux = u1 + ts * du
+        vx = v1 + ts * dv
+        d2 = ux * ux + vx * vx
+        if d2 < dmin2:
+            dmin2 = d2
+        disc = pd * pd - dd * (pp - 1.0)
+        if disc <= 0.0:
+            continue
+        root = math.sqrt(disc)
+        t_lo = min(max((-pd - root) / dd, 0.0), 1.0)
+        t_hi = min(max((-pd + root) / dd, 0.0), 1.0)
+        span = t_hi - t_lo
+        if span <= 0.0:
+            continue
+        wi = 0.0
+        vi = 0.0
+        for g in range(3):  # 3-point Gauss-Legendre, exact for Eqs. 11 and 17
+            tg = _GL_T0 if g == 0 else (0.5 if g == 1 else _GL_T2)
+            wg = _GL_W1 if g == 1 else _GL_W0
+            t = t_lo + span * tg
+            u = u1 + t * du
+            v = v1 + t * dv
+            r2 = u * u + v * v
+            wi += wg * (1.0 - r2 * r2)
+            vi += wg * v * (1.0 - r2) * (1.0 - r2)
+        av += du * span * wi
+        au += dv * span * wi
+        lost_int += du * span * vi
+        if max(v1 + t_lo * dv, v1 + t_hi * dv) > 1e-9:
+            above = True
+        disc_b = pd * pd - dd * (pp - rb2)
+        if disc_b > 0.0:
+            root_b = math.sqrt(disc_b)
+            ta = min(max((-pd - root_b) / dd, 0.0), 1.0)
+            tb = min(max((-pd + root_b) / dd, 0.0), 1.0)
+            if tb > ta:
+                ua = min(max(u1 + ta * du, -rbw), rbw)
+                ub = min(max(u1 + tb * du, -rbw), rbw)
+                va = v1 + ta * dv
+                vb = v1 + tb * dv
+                sa = ua * math.sqrt(max(rb2 - ua * ua, 0.0)) + rb2 * math.asin(ua / rbw)
+                sb = ub * math.sqrt(max(rb2 - ub * ub, 0.0)) + rb2 * math.asin(ub / rbw)
+                fb = 0.5 * ((ub - ua) * (va + vb) + sb - sa)  # Eq. 28
+                if fb > 0.0:
+                    um = 0.5 * (ua + ub)
+                    vm = 0.5 * (va + vb)
+                    rm = math.sqrt(um * um + vm * vm)
+                    if rm <= 0.0:
+                        rm = 1.0
+                    fbv_n += -fb * vm / rm  # Eq. 29a
+                    fbu_n += fb * um / rm   # Eq. 29b
+    area_v = area_scale * av
+    area_u = area_scale * au
+    lost = 0.0 - volume_scale * lost_int
+    held = min(max(lost, 0.0), max_lost)
+    pressure = p_abs0 * (1.0 / (1.0 - held)) ** gamma - p_amb  # Eq. 12
+    p_eff = pressure + p_carcass                               # Eq. 22
+    fbv = force_scale * fbv_n
+    fbu = force_scale * fbu_n
+    contact = dmin2 < 1.0
+    vertical = p_eff * area_v + fbv if contact else 0.0        # Eq. 1
+    drag = p_eff * area_u + fbu if contact else 0.0            # Eq. 2
+    return (vertical, drag, pressure, area_v, area_u, lost, fbv, fbu, r0 * (1.0 - math.sqrt(dmin2)),
+            1.0 if contact else 0.0, 1.0 if above else 0.0)
+
+
+@njit(cache=True)
 def pneumatic_kernel(px, pz, xs, zs, R0, rb, area_scale, volume_scale, force_scale, p_abs0, p_amb,
                      p_carcass, max_lost, gamma, out):
-    """The pneumatic model for n wheels into ``out`` (N_ROWS, n); see tire.pneumatic for the equations."""
-    n = xs.shape[0]
+    """The pneumatic model for n wheels into ``out`` (N_ROWS, n)."""
+    for w in range(xs.shape[0]):
+        r = pneumatic_one(px, pz, xs[w], zs[w], R0[w], rb[w], area_scale[w], volume_scale[w], force_scale[w],
+                          p_abs0[w], p_amb[w], p_carcass[w], max_lost, gamma)
+        for k in range(N_ROWS):
+            out[k, w] = r[k]
+
+
+@njit(cache=True, inline="always")
+def spring_one(px, pz, x_s, z_s, r0, nodes_d, nodes_f, slopes):
+    """One wheel of the point-contact spring model; returns the N_ROWS values."""
     last = px.shape[0] - 2
-    for w in range(n):
-        r0 = R0[w]
-        inv = 1.0 / r0
-        x_s = xs[w]
-        z_s = zs[w]
-        lo = np.searchsorted(px, x_s - r0, side="right") - 1
-        hi = np.searchsorted(px, x_s + r0, side="right") - 1
-        lo = min(max(lo, 0), last)
-        hi = min(max(hi, 0), last)
-        rbw = rb[w]
-        rb2 = rbw * rbw
-        av = 0.0
-        au = 0.0
-        lost_int = 0.0
-        fbv_n = 0.0
-        fbu_n = 0.0
-        dmin2 = math.inf
-        above = False
-        for j in range(lo, hi + 1):
-            u1 = (px[j] - x_s) * inv
-            v1 = (pz[j] - z_s) * inv
-            du = (px[j + 1] - x_s) * inv - u1
-            dv = (pz[j + 1] - z_s) * inv - v1
-            dd = du * du + dv * dv
-            pd = u1 * du + v1 * dv
-            pp = u1 * u1 + v1 * v1
-            if dd <= 0.0:
-                if pp < dmin2:
-                    dmin2 = pp
-                continue
-            ts = -pd / dd
-            ts = min(max(ts, 0.0), 1.0)
-            ux = u1 + ts * du
-            vx = v1 + ts * dv
-            d2 = ux * ux + vx * vx
-            if d2 < dmin2:
-                dmin2 = d2
-            disc = pd * pd - dd * (pp - 1.0)
-            if disc <= 0.0:
-                continue
-            root = math.sqrt(disc)
-            t_lo = min(max((-pd - root) / dd, 0.0), 1.0)
-            t_hi = min(max((-pd + root) / dd, 0.0), 1.0)
-            span = t_hi - t_lo
-            if span <= 0.0:
-                continue
-            wi = 0.0
-            vi = 0.0
-            for g in range(3):
-                tg = _GL_T0 if g == 0 else (0.5 if g == 1 else _GL_T2)
-                wg = _GL_W1 if g == 1 else _GL_W0
-                t = t_lo + span * tg
-                u = u1 + t * du
-                v = v1 + t * dv
-                r2 = u * u + v * v
-                wi += wg * (1.0 - r2 * r2)
-                vi += wg * v * (1.0 - r2) * (1.0 - r2)
-            av += du * span * wi
-            au += dv * span * wi
-            lost_int += du * span * vi
-            if max(v1 + t_lo * dv, v1 + t_hi * dv) > 1e-9:
-                above = True
-            disc_b = pd * pd - dd * (pp - rb2)
-            if disc_b > 0.0:
-                root_b = math.sqrt(disc_b)
-                ta = min(max((-pd - root_b) / dd, 0.0), 1.0)
-                tb = min(max((-pd + root_b) / dd, 0.0), 1.0)
-                if tb > ta:
-                    ua = min(max(u1 + ta * du, -rbw), rbw)
-                    ub = min(max(u1 + tb * du, -rbw), rbw)
-                    va = v1 + ta * dv
-                    vb = v1 + tb * dv
-                    sa = ua * math.sqrt(max(rb2 - ua * ua, 0.0)) + rb2 * math.asin(ua / rbw)
-                    sb = ub * math.sqrt(max(rb2 - ub * ub, 0.0)) + rb2 * math.asin(ub / rbw)
-                    fb = 0.5 * ((ub - ua) * (va + vb) + sb - sa)
-                    if fb > 0.0:
-                        um = 0.5 * (ua + ub)
-                        vm = 0.5 * (va + vb)
-                        rm = math.sqrt(um * um + vm * vm)
-                        if rm <= 0.0:
-                            rm = 1.0
-                        fbv_n += -fb * vm / rm
-                        fbu_n += fb * um / rm
-        area_v = area_scale[w] * av
-        area_u = area_scale[w] * au
-        lost = 0.0 - volume_scale[w] * lost_int
-        held = min(max(lost, 0.0), max_lost)
-        pressure = p_abs0[w] * (1.0 / (1.0 - held)) ** gamma - p_amb[w]
-        p_eff = pressure + p_carcass[w]
-        fbv = force_scale[w] * fbv_n
-        fbu = force_scale[w] * fbu_n
-        contact = dmin2 < 1.0
-        out[VERTICAL, w] = p_eff * area_v + fbv if contact else 0.0
-        out[DRAG, w] = p_eff * area_u + fbu if contact else 0.0
-        out[PRESSURE, w] = pressure
-        out[AREA_V, w] = area_v
-        out[AREA_U, w] = area_u
-        out[LOST, w] = lost
-        out[FBV, w] = fbv
-        out[FBU, w] = fbu
-        out[DEFLECTION, w] = r0 * (1.0 - math.sqrt(dmin2))
-        out[CONTACT, w] = 1.0 if contact else 0.0
-        out[ABOVE, w] = 1.0 if above else 0.0
+    k = nodes_d.shape[0]
+    i = np.searchsorted(px, x_s, side="right") - 1
+    i = min(max(i, 0), last)
+    x0 = px[i]
+    z0 = pz[i]
+    slope = (pz[i + 1] - z0) / (px[i + 1] - x0)
+    ground = z0 + slope * (x_s - x0)
+    d = r0 - (z_s - ground)
+    seg = 0
+    for m in range(1, k - 1):
+        if d >= nodes_d[m]:
+            seg = m
+    load = nodes_f[seg] + slopes[seg] * (d - nodes_d[seg]) if d > 0.0 else 0.0
+    return (load, load * slope, math.nan, math.nan, math.nan, math.nan, 0.0, 0.0, d,
+            1.0 if d > 0.0 else 0.0, 1.0 if ground > z_s else 0.0)
 
 
 @njit(cache=True)
 def spring_kernel(px, pz, xs, zs, R0, nodes_d, nodes_f, slopes, out):
     """The point-contact spring model for n wheels into ``out`` (N_ROWS, n)."""
-    n = xs.shape[0]
-    last = px.shape[0] - 2
-    k = nodes_d.shape[1]
-    for w in range(n):
-        i = np.searchsorted(px, xs[w], side="right") - 1
-        i = min(max(i, 0), last)
-        x0 = px[i]
-        z0 = pz[i]
-        slope = (pz[i + 1] - z0) / (px[i + 1] - x0)
-        ground = z0 + slope * (xs[w] - x0)
-        d = R0[w] - (zs[w] - ground)
-        seg = 0
-        for m in range(1, k - 1):
-            if d >= nodes_d[w, m]:
-                seg = m
-        load = nodes_f[w, seg] + slopes[w, seg] * (d - nodes_d[w, seg]) if d > 0.0 else 0.0
-        out[VERTICAL, w] = load
-        out[DRAG, w] = load * slope
-        out[PRESSURE, w] = math.nan
-        out[AREA_V, w] = math.nan
-        out[AREA_U, w] = math.nan
-        out[LOST, w] = math.nan
-        out[FBV, w] = 0.0
-        out[FBU, w] = 0.0
-        out[DEFLECTION, w] = d
-        out[CONTACT, w] = 1.0 if d > 0.0 else 0.0
-        out[ABOVE, w] = 1.0 if ground > zs[w] else 0.0
+    for w in range(xs.shape[0]):
+        r = spring_one(px, pz, xs[w], zs[w], R0[w], nodes_d[w], nodes_f[w], slopes[w])
+        for k in range(N_ROWS):
+            out[k, w] = r[k]

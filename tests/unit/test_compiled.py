@@ -1,0 +1,91 @@
+"""The compiled right-hand side and Dormand-Prince stepper against the numpy reference and scipy's RK45."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import RK45
+
+from taxi_sim import compiled, load_scenario, simulate
+from taxi_sim.simulation import build_model
+from taxi_sim.trim import trim
+
+pytestmark = pytest.mark.skipif(not compiled.ENABLED, reason="numba not available")
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
+rng = np.random.default_rng(11)
+
+
+def test_method_coefficients_are_scipys_rk45():
+    np.testing.assert_array_equal(compiled.DP_C, RK45.C)
+    np.testing.assert_array_equal(compiled.DP_A, RK45.A)
+    np.testing.assert_array_equal(compiled.DP_B, RK45.B)
+    np.testing.assert_array_equal(compiled.DP_E, RK45.E)
+    np.testing.assert_array_equal(compiled.DP_P, RK45.P)
+
+
+@pytest.mark.parametrize("tire_model", ["pneumatic", "spring"])
+@pytest.mark.parametrize("runway", ["bump-6x3in.yaml", "one-side-bump.yaml", "spalls-pair-2ft-2.5in.yaml"])
+def test_fused_forces_equal_the_numpy_model(tire_model, runway):
+    sc = load_scenario(DATA / "scenario-bump.yaml").with_(runway=ROOT / "runways" / runway, start_x=99.0)
+    model = build_model(sc, tire_model)
+    tr = trim(model)
+    P = compiled.pack(model)
+    B = 40
+    pos = tr.position + rng.normal(0, 1, (B, model.n)) * np.concatenate(
+        [[0.03, 0.01, 0.01], np.full(model.n_modes, 0.02), np.full(model.n_struts, 0.03)])
+    vel = rng.normal(0, 0.3, (B, model.n))
+    t = rng.uniform(0, 0.2, B)
+    acc_ref, parts = model.evaluate(t, pos, vel, details=True)
+    acc = np.empty((B, model.n))
+    w = np.empty((B, compiled.N_ROWS, model.n_wheels))
+    s = np.empty((B, len(compiled.STRUT_ROWS), model.n_struts))
+    compiled.batch_outputs(t, np.hstack([pos, vel]), P, acc, w, s)
+    np.testing.assert_allclose(acc, acc_ref, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(w[:, 0, :], parts["tire_vertical"], rtol=1e-10, atol=1e-6)
+    np.testing.assert_allclose(w[:, 1, :], parts["tire_drag"], rtol=1e-10, atol=1e-6)
+    for i, name in enumerate(compiled.STRUT_ROWS):
+        np.testing.assert_allclose(s[:, i, :], parts[name], rtol=1e-10, atol=1e-6, err_msg=name)
+    assert (parts["tire_vertical"] > 0).sum() > B  # the states do load the tires
+
+
+def test_compiled_stepper_takes_scipys_steps():
+    """Same method, same control: the same accepted steps as scipy.integrate.RK45."""
+    sc = load_scenario(DATA / "scenario-bump.yaml").with_(duration=0.6)
+    model = build_model(sc, "pneumatic")
+    tr = trim(model)
+    y0 = np.concatenate([tr.position, np.zeros(model.n)])
+    solver = RK45(model.rhs, 0.0, y0, sc.duration, max_step=0.004, rtol=sc.rtol, atol=sc.atol)
+    ref_t = []
+    while solver.status == "running" and len(ref_t) < 60:
+        solver.step()
+        ref_t.append(solver.t)
+    P = compiled.pack(model)
+    y, f = y0.copy(), np.empty_like(y0)
+    wb = np.empty((compiled.N_ROWS, model.n_wheels))
+    sb = np.empty((len(compiled.STRUT_ROWS), model.n_struts))
+    compiled.rhs(0.0, y, P, f, wb, sb)
+    h = compiled.initial_step(0.0, y, f, sc.duration, 0.004, sc.rtol, sc.atol, P, wb, sb)
+    got_t = []
+    t = 0.0
+    counts = np.zeros(3, dtype=np.int64)
+    Y = np.empty((10, model.n * 2))
+    for _ in range(60):
+        t, h, _, _, status = compiled.dopri5(t, y, f, h, sc.duration, sc.rtol, sc.atol, 0.004, P, np.array([]), 0, Y,
+                                             1, 1, counts, wb, sb, np.empty((7, 2 * model.n)), compiled.DP_A,
+                                             compiled.DP_B, compiled.DP_C, compiled.DP_E, compiled.DP_P)
+        got_t.append(t)
+    np.testing.assert_allclose(got_t, ref_t, rtol=1e-9)
+    np.testing.assert_allclose(y, solver.y, rtol=1e-7, atol=1e-9)
+
+
+@pytest.mark.parametrize("tire_model", ["pneumatic", "spring"])
+def test_compiled_and_scipy_runs_agree_within_tolerance(tire_model):
+    sc = load_scenario(DATA / "scenario-bump.yaml").with_(output_rate=500.0)
+    a = simulate(sc, tire_model=tire_model, integrator="scipy")
+    b = simulate(sc, tire_model=tire_model, integrator="compiled")
+    np.testing.assert_allclose(a["/stations"]["pilot_accel_g"], b["/stations"]["pilot_accel_g"], atol=2e-4)
+    np.testing.assert_allclose(a["/strut/nose"]["force_N"], b["/strut/nose"]["force_N"], rtol=1e-4, atol=20.0)
+    assert a.peaks["struts"]["main-left"]["max_vertical_N"] == pytest.approx(
+        b.peaks["struts"]["main-left"]["max_vertical_N"], rel=1e-5)
