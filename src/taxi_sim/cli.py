@@ -107,13 +107,16 @@ def cmd_excursion(args) -> int:
     if (x1 - x0) / dx > 5e6:
         raise InputError("gives more than 5 million positions; use a larger step", key="--step")
     x = x0 + dx * np.arange(int(np.floor((x1 - x0) / dx + 1e-9)) + 1)
-    zmax = max(float(profile.elevation(x).max()), float(np.max(
-        profile.z[(profile.x > x0 - tire.outside_radius) & (profile.x < x1 + tire.outside_radius)], initial=-np.inf)))
-    if zmax >= h:
-        raise InputError(f"the runway surface rises to z = {zmax:.4f} m, at or above the axle at {h:.4f} m; the "
-                         "model needs the surface below the axle", key="--axle-height")
+    _check_output(args.csv, "--csv", (".csv", ".txt"))
+    _check_output(args.plot, "--plot", FIGURE_TYPES)
     models = {"pneumatic": PneumaticTire(tire), "spring": SpringTire(tire)}
     results = {name: t.evaluate(profile.padded_x, profile.padded_z, x, h) for name, t in models.items()}
+    above = results["pneumatic"].surface_above_axle | (profile.elevation(x) >= h)
+    if above.any():
+        k = int(np.argmax(above))
+        raise InputError(f"the runway surface rises above the axle (at {h:.4f} m) inside the tire circle at axle "
+                         f"x = {x[k]:.4f} m; the model needs the surface below the axle: raise --axle-height or "
+                         "move --from/--to", file=args.runway, key="--axle-height")
     r = results[args.model]
     if args.csv:
         cols = [x, np.full_like(x, h), r.vertical, r.drag, r.pressure, r.footprint_area, r.lost_volume_fraction,
@@ -147,6 +150,23 @@ def _say(csv_path):
     return lambda text: print(text, file=stream)
 
 
+FIGURE_TYPES = (".png", ".pdf", ".svg")
+
+
+def _check_output(path, option, suffixes):
+    """Fail before any work on an output path that cannot be written."""
+    if not path or path == "-":
+        return
+    p = Path(path)
+    if p.is_dir():
+        raise InputError("is a folder; give a file name", file=str(p), key=option)
+    if not p.parent.exists():
+        raise InputError(f"the folder {str(p.parent)!r} does not exist", file=str(p), key=option)
+    if option == "--plot" and p.suffix.lower() not in suffixes:
+        raise InputError(f"cannot write a figure of type {p.suffix or '(none)'!r}; use one of "
+                         f"{', '.join(suffixes)}", file=str(p), key=option)
+
+
 def _write_csv(path, header, cols):
     import numpy as np
 
@@ -154,10 +174,8 @@ def _write_csv(path, header, cols):
     if path == "-":
         np.savetxt(sys.stdout, data, delimiter=",", header=header, comments="", fmt="%.10g")
         return
-    p = Path(path)
-    if p.parent and not p.parent.exists():
-        raise InputError("the folder does not exist", file=str(p.parent), key="--csv")
-    np.savetxt(p, data, delimiter=",", header=header, comments="", fmt="%.10g")
+    _check_output(path, "--csv", ())
+    np.savetxt(Path(path), data, delimiter=",", header=header, comments="", fmt="%.10g")
 
 
 # -- load-deflection --------------------------------------------------------
@@ -174,6 +192,8 @@ def cmd_load_deflection(args) -> int:
     if not step > 0:
         raise InputError("must be greater than zero", key="--step")
     d = step * np.arange(int(np.floor(top / step + 1e-9)) + 1)
+    _check_output(args.csv, "--csv", (".csv", ".txt"))
+    _check_output(args.plot, "--plot", FIGURE_TYPES)
     p = PneumaticTire(tire).flat_curve(d)
     spring = SpringTire(tire)
     s = spring.load(d)
@@ -273,7 +293,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("excursion", help="fixed-axle excursion of one tire over a runway profile (paper Figs. 12-14)",
                        description="Move an axle at a fixed height across a profile and compute the tire loads. "
-                                   "The CSV holds the chosen model; the plot shows both models.")
+                                   "The CSV holds the chosen model (SI units); the plot shows both models. "
+                                   "Lengths may carry units ('23.5 in', '99 m'); a bare number is metres.",
+                       epilog="example: taxi-sim excursion aircraft/tires/c130-20.00-20.yaml runways/bump-6x3in.yaml "
+                              "--axle-height '23.5 in' --from '99 m' --to '101.2 m' --step '0.25 in' --plot bump.png")
     e.add_argument("tire", help="tire file (aircraft/tires/*.yaml)")
     e.add_argument("runway", help="runway file (runways/*.yaml)")
     e.add_argument("--axle-height", required=True, help="axle height above the runway datum z = 0, e.g. '23.5 in'")
@@ -288,7 +311,12 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--units", choices=("us", "si"), default="us", help="units of plots and printed figures")
     e.set_defaults(func=cmd_excursion)
 
-    d = sub.add_parser("load-deflection", help="flat-surface load-deflection curve of a tire (paper Fig. 15)")
+    d = sub.add_parser("load-deflection", help="flat-surface load-deflection curve of a tire (paper Fig. 15)",
+                       description="The pneumatic model's vertical load on a flat surface against deflection, with "
+                                   "the spring model's four-part table. The CSV is in SI units. Lengths may carry "
+                                   "units ('14 in'); a bare number is metres.",
+                       epilog="example: taxi-sim load-deflection aircraft/tires/c130-20.00-20.yaml --to '15 in' "
+                              "--plot c130.png")
     d.add_argument("tire", help="tire file")
     d.add_argument("--to", required=True, help="largest deflection, e.g. '14 in'")
     d.add_argument("--step", help="deflection increment (default: --to / 200)")

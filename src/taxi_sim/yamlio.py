@@ -112,6 +112,10 @@ def load_yaml(path, what: str = "file") -> "Section":
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
         problem = exc.problem or exc.context or "syntax error"
+        if exc.context and exc.context_mark is not None and exc.context_mark.line + 1 != line:
+            start = exc.context_mark.line + 1
+            problem = f"{problem} ({exc.context} that starts at line {start})"
+            line = start if "quoted" in exc.context else line
         raise InputError(f"YAML syntax error: {problem}", file=str(path), line=line) from None
     except yaml.YAMLError as exc:
         raise InputError(f"YAML error: {exc}", file=str(path)) from None
@@ -119,11 +123,13 @@ def load_yaml(path, what: str = "file") -> "Section":
         loader.dispose()
     if not isinstance(data, LineDict):
         raise InputError(f"a {what} must be a YAML mapping of keys to values, got "
-                         f"{type(data).__name__ if data is not None else 'an empty file'}", file=str(path))
+                         f"{_type_name(data) if data is not None else 'an empty file'}", file=str(path))
     return Section(data, file=str(path), path="")
 
 
 def _type_name(value) -> str:
+    if isinstance(value, bool):
+        return repr(value)
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, list):

@@ -270,16 +270,11 @@ def test_surface_above_the_axle_only_inside_the_range(capsys):
     assert rc == 0, err
 
 
-@pytest.mark.xfail(strict=True, reason="cli.py cmd_excursion: the surface-above-axle error names the option "
-                                       "but not the runway file")
 def test_surface_above_the_axle_names_the_runway_file(capsys):
     rc, out, err = run_cli(capsys, *excursion_argv({"--axle-height": "2 in"}))
     assert_one_line_error(rc, out, err, "--axle-height", BUMP.name)
 
 
-@pytest.mark.xfail(strict=True, reason="cli.py cmd_excursion checks the surface height only at vertices and axle "
-                                       "positions, not inside the tire circle; the kernel's surface_above_axle "
-                                       "flag is ignored")
 def test_surface_above_the_axle_between_vertices(capsys, tmp_path):
     # A 2-m rise over 1 m starting under the last axle position: no vertex of the rise is
     # within R0 of any axle position, but the surface crosses axle height 0.3 m ahead of
@@ -314,9 +309,7 @@ def test_csv_into_a_missing_folder(capsys, tmp_path):
     assert_one_line_error(rc, out, err, "--csv", "no-such-folder", "does not exist")
 
 
-# Bad output paths the CLI does not catch yet: each ends in a traceback (exit 1).
-@pytest.mark.xfail(strict=True, reason="cli.py: bad --plot / --csv paths raise from matplotlib / numpy "
-                                       "instead of an InputError")
+# Bad output paths: checked before any work.
 @pytest.mark.parametrize("option, name", [("--plot", "out.xyz"), ("--plot", "no-such-folder/out.png"),
                                           ("--csv", ".")])
 @pytest.mark.parametrize("command", ["excursion", "load-deflection"])

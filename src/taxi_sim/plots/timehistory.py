@@ -743,10 +743,12 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
     if nose_spans:
         fig_handles.append(Patch(facecolor=NOSE_SPAN, alpha=0.45, label="nose gear on obstacle"))
     if main_spans:
-        fig_handles.append(Patch(facecolor=MAIN_SPAN, alpha=0.45, label="main gear on obstacle"))
+        fig_handles.append(Patch(facecolor=MAIN_SPAN, alpha=0.45,
+                                 label="main gear on obstacle (leading to trailing axle)"))
     ncol = len(fig_handles) if len(fig_handles) <= 2 else 2
-    fig.legend(handles=fig_handles, loc="outside lower center", ncol=max(ncol, 1), fontsize=8.5,
-               frameon=False, handlelength=2.2, columnspacing=1.4)
+    if fig_handles:
+        fig.legend(handles=fig_handles, loc="outside lower center", ncol=max(ncol, 1), fontsize=8.5,
+                   frameon=False, handlelength=2.2, columnspacing=1.4)
 
     head = title or _default_title(runs, labels)
     status = _status_lines(runs, labels)
