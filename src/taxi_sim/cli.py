@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import signal
 import sys
 import time
 from pathlib import Path
@@ -65,25 +67,63 @@ def cmd_run(args) -> int:
         Path("out") / f"{Path(args.scenario).stem}-{scenario.tire_model}.mcap"
     if out.exists() and out.is_dir():
         raise InputError("is a directory; give a file name ending in .mcap", key="--output", file=str(out))
+    if out.suffix.lower() != ".mcap":
+        raise InputError("an output file name must end in .mcap", file=str(out), key="--output")
+    if not out.parent.exists():
+        out.parent.mkdir(parents=True, exist_ok=True)
     model = build_model(scenario)
-    sink = McapSink(out)
+    sink = McapSink(out, force=args.force)
     progress = None if args.quiet else _progress_printer(sys.stderr)
-    try:
-        result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
-    except SimulationError as exc:  # trim failed: the file still says why
-        sink.abort("failed", str(exc))
-        print(f"taxi-sim: run failed: {exc} (see {out})", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print(f"\ntaxi-sim: interrupted; {out} is finished up to the interruption", file=sys.stderr)
-        return 130
+    with _signals_as_interrupts():
+        try:
+            result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
+        except SimulationError as exc:  # trim failed: the file still says why
+            sink.abort("failed", str(exc))
+            print(f"taxi-sim: run failed: {exc} (see {sink.final_path})", file=sys.stderr)
+            return 1
+        except KeyboardInterrupt as exc:
+            sink.abort("interrupted", getattr(exc, "reason", "interrupted"))
+            print(f"\ntaxi-sim: {getattr(exc, 'reason', 'interrupted')}; {sink.final_path} holds the run up to "
+                  "then", file=sys.stderr)
+            return 130 if getattr(exc, "signum", signal.SIGINT) == signal.SIGINT else 128 + exc.signum
+    final = sink.final_path or out
     if not args.quiet:
-        print(run_summary(result, out, units=args.units))
+        print(run_summary(result, final, units=args.units))
     if result.status != "ok":
-        print(f"taxi-sim: run failed: {result.reason} (the MCAP file {out} holds the run up to then)",
+        kept = f"; the existing {out} was kept" if final != out else ""
+        print(f"taxi-sim: run failed: {result.reason} (the MCAP file {final} holds the run up to then{kept})",
               file=sys.stderr)
         return 1
     return 0
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM during a run: the run stops and its files are finished."""
+
+    def __init__(self, signum):
+        self.signum = signum
+        name = signal.Signals(signum).name
+        self.reason = f"interrupted by {name}"
+        super().__init__(self.reason)
+
+
+@contextlib.contextmanager
+def _signals_as_interrupts():
+    """Turn SIGINT and SIGTERM into :class:`RunInterrupted` while a run goes."""
+    def handler(signum, frame):
+        raise RunInterrupted(signum)
+
+    old = {}
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        try:
+            old[sig] = signal.signal(sig, handler)
+        except ValueError:  # not the main thread
+            pass
+    try:
+        yield
+    finally:
+        for sig, h in old.items():
+            signal.signal(sig, h)
 
 
 # -- excursion --------------------------------------------------------------
@@ -284,9 +324,12 @@ def build_parser() -> argparse.ArgumentParser:
                                    "adaptive RK45, stream the time history to MCAP and print a summary.")
     r.add_argument("scenario", help="scenario file (scenarios/*.yaml)")
     r.add_argument("--output", "-o", help="MCAP file to write (default: the scenario's output.path, else "
-                                          "out/<scenario>-<tire model>.mcap); replaced only when the run ends")
+                                          "out/<scenario>-<tire model>.mcap); written as <name>.partial and renamed when the run ends")
     r.add_argument("--tire-model", help="pneumatic or spring (overrides the scenario)")
     r.add_argument("--rate", help="output sample rate, e.g. '1000 Hz' (overrides the scenario)")
+    r.add_argument("--force", action="store_true",
+                   help="replace an existing output file even if the run fails (by default a failed or interrupted "
+                        "run goes to <name>.failed.mcap / <name>.interrupted.mcap and the existing file is kept)")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress, no summary")
     r.add_argument("--units", choices=("us", "si"), default="us", help="units of the summary (default us)")
     r.set_defaults(func=cmd_run)
@@ -332,10 +375,11 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("files", nargs="+")
     c.set_defaults(func=cmd_check)
 
-    from . import cli_benchmark, cli_extra
+    from . import cli_benchmark, cli_extra, cli_sweep
 
     cli_extra.add_commands(sub)
     cli_benchmark.add_benchmark_command(sub)
+    cli_sweep.add_sweep_commands(sub)
     return p
 
 

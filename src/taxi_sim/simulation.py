@@ -259,8 +259,8 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
                 progress(float(ts[-1]), scenario.duration)
     except SimulationError as exc:
         status, reason, fault = "failed", str(exc), exc
-    except KeyboardInterrupt:
-        status, reason = "interrupted", "interrupted by the user (SIGINT)"
+    except KeyboardInterrupt as exc:
+        status, reason = "interrupted", getattr(exc, "reason", "interrupted by the user (SIGINT)")
         stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written)
         for s in sinks:
             s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})

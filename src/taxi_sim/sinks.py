@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 from .mcap_io import McapWriter
@@ -19,16 +20,29 @@ class McapSink:
     Parameters
     ----------
     path : str or Path
-    flush_every : int
-        Batches between flushes of the chunk in progress, so a killed process
-        loses little.
+    flush_seconds : float
+        Wall time between flushes of the chunk in progress, so that a killed
+        process loses at most about this much of the run.
+    force : bool
+        Replace an existing file even when the run fails.
+
+    Notes
+    -----
+    The file is written as ``<path>.partial`` and renamed when the run ends
+    (so an existing file is never half-overwritten).  A run that fails or is
+    interrupted does not replace an existing file at ``path``: it goes to
+    ``<stem>.failed.mcap`` / ``<stem>.interrupted.mcap`` beside it, unless
+    ``force``.  After SIGKILL the completed chunks are in ``<path>.partial``,
+    which :func:`taxi_sim.read_mcap` reads.
     """
 
-    def __init__(self, path, flush_every: int = 50):
+    def __init__(self, path, flush_seconds: float = 1.0, force: bool = False):
         self.path = Path(path)
-        self.flush_every = flush_every
+        self.flush_seconds = flush_seconds
+        self.force = force
         self.writer = None
-        self._batches = 0
+        self.final_path = None
+        self._last_flush = 0.0
 
     def start(self, model, trim, topics, metadata):
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -60,18 +74,31 @@ class McapSink:
     def write(self, times, outputs):
         for topic, columns in outputs.items():
             self.writer.write_many(topic, times, columns)
-        self._batches += 1
-        if self._batches % self.flush_every == 0:
+        now = time.monotonic()
+        if now - self._last_flush > self.flush_seconds:  # close the chunk: a killed run loses at most this
             self.writer.flush()
+            self._last_flush = now
 
     def finish(self, status, reason, extra):
-        if self.writer is not None:
+        if self.writer is not None and not self.writer.finished:
+            self.writer.path = str(self._destination(status))
             self.writer.finish(status, reason, extra)
+            self.final_path = Path(self.writer.path)
 
     def abort(self, status, reason):
         """Finish the file when the run could not start (after an error in trim, say)."""
-        if self.writer is not None and not self.writer.finished:
-            self.writer.finish(status, reason)
+        self.finish(status, reason, None)
+
+    def _destination(self, status) -> Path:
+        """Where the finished file goes: over an existing file only when the run succeeded (or --force)."""
+        if status == "ok" or self.force or not self.path.exists():
+            return self.path
+        return failed_path(self.path, status)
+
+
+def failed_path(path: Path, status: str) -> Path:
+    """``run.mcap`` -> ``run.failed.mcap`` (or ``.interrupted.mcap``), kept beside a good older file."""
+    return path.with_name(f"{path.stem}.{status}{path.suffix or '.mcap'}")
 
 
 def model_source(path) -> str:

@@ -30,6 +30,7 @@ import fnmatch
 import json
 import math
 import os
+import textwrap
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -48,6 +49,9 @@ FORMATS = (".png", ".pdf", ".svg")
 #: Topics a taxi-sim run writes (exact names, and prefixes).
 TAXI_TOPICS = ("/airframe", "/stations")
 TAXI_PREFIXES = ("/strut/", "/wheel/")
+
+#: First bytes of every MCAP file.
+MCAP_MAGIC = b"\x89MCAP0\r\n"
 
 #: Comfort band of the incremental vertical acceleration [g].
 COMFORT_G = 0.4
@@ -109,6 +113,16 @@ def load_runs(paths) -> list:
             raise InputError("no such file", file=p)
         if os.path.isdir(p):
             raise InputError("is a folder, not an MCAP file", file=p)
+        try:
+            with open(p, "rb") as f:
+                head = f.read(len(MCAP_MAGIC))
+        except OSError as err:
+            raise InputError(f"cannot open: {err.strerror or err}", file=p) from None
+        if not head:
+            raise InputError("is empty, not an MCAP file", file=p)
+        if head != MCAP_MAGIC:
+            raise InputError("not an MCAP file (it does not start with the MCAP magic bytes); give a file "
+                             "written by 'taxi-sim run'", file=p)
         run = read_mcap(p)
         _check_taxi_run(run)
         runs.append(run)
@@ -295,20 +309,20 @@ def _tick_formatter():
     class Thousands(mticker.Formatter):
         """Tick labels with thousands separators and just enough decimals for the ticks shown."""
 
-        def _decimals(self):
-            locs = np.asarray(getattr(self, "locs", []), dtype=float)
-            locs = locs[np.isfinite(locs)]
-            if not locs.size:
-                return 0
-            scale = max(float(np.abs(locs).max()), 1e-12)
-            for d in range(7):
-                if np.all(np.abs(np.round(locs, d) - locs) <= 1e-9 * scale):
-                    return d
-            return 6
+        decimals = 0
+
+        def format_ticks(self, values):
+            v = np.asarray(values, dtype=float)
+            v = v[np.isfinite(v)]
+            self.decimals = 0
+            if v.size:
+                scale = max(float(np.abs(v).max()), 1e-12)
+                self.decimals = next((d for d in range(7)
+                                      if np.all(np.abs(np.round(v, d) - v) <= 1e-9 * scale)), 6)
+            return [self(x, i) for i, x in enumerate(values)]
 
         def __call__(self, x, pos=None):
-            d = self._decimals()
-            text = f"{x:,.{d}f}"
+            text = f"{x:,.{self.decimals}f}"
             if float(text.replace(",", "")) == 0.0:
                 text = text.lstrip("-")
             return text.replace("-", "\u2212")
@@ -520,6 +534,27 @@ def _split_signal(name: str) -> tuple[str, str]:
     return topic, field
 
 
+def _suggest(pattern: str, available: list[str]) -> str:
+    """A few names to try instead of a pattern that matched nothing."""
+    topics = list(dict.fromkeys(_split_signal(n)[0] for n in available))
+    topic_part = pattern.rpartition(".")[0] if "." in pattern else pattern
+    near = [t for t in topics if fnmatch.fnmatchcase(t, topic_part)] if topic_part else []
+    if near:
+        fields = [_split_signal(n)[1] for n in available if _split_signal(n)[0] == near[0]]
+        more = ", ..." if len(fields) > 8 else ""
+        return f"{near[0]} has the fields {', '.join(fields[:8])}{more}"
+    examples, seen = [], set()
+    for n in available:  # one name per kind of topic
+        topic = _split_signal(n)[0]
+        kind = topic.strip("/").split("/")[0]
+        if kind not in seen:
+            seen.add(kind)
+            examples.append(n)
+    hint = "" if "." in pattern else "patterns match 'topic.field' names; "
+    return (f"{hint}available names include {', '.join(examples[:5])} "
+            f"({len(available)} in all, over {len(topics)} topics)")
+
+
 def _signal_panels(runs, patterns, units):
     available = available_signals(runs)
     chosen: list[str] = []
@@ -527,12 +562,7 @@ def _signal_panels(runs, patterns, units):
         pat = str(pat).strip()
         hits = [n for n in available if fnmatch.fnmatchcase(n, pat)]
         if not hits:
-            examples = ", ".join(available[:6]) + (", ..." if len(available) > 6 else "")
-            hint = ""
-            if "." not in pat:
-                hint = " (a pattern matches 'topic.field' names, e.g. '/strut/*.force_N')"
-            raise InputError(f"pattern {pat!r} matches no signal{hint}; available names include "
-                             f"{examples}", key="--signals")
+            raise InputError(f"pattern {pat!r} matches no signal; {_suggest(pat, available)}", key="--signals")
         chosen.extend(h for h in hits if h not in chosen)
     by_field: dict[str, list[str]] = {}
     for name in chosen:
@@ -586,29 +616,43 @@ def _default_title(runs, labels):
     return f"{head}\n{', '.join(parts)}" if parts else head
 
 
+def _last_time(run):
+    ends = [float(d["t"][-1]) for d in run.topics.values() if len(d.get("t", ()))]
+    return max(ends) if ends else None
+
+
 def _status_lines(runs, labels):
+    """One line (wrapped) per run that did not finish normally: its status, how far it got, why."""
     lines = []
     for r, lab in zip(runs, labels):
-        if r.status != "ok":
-            why = f": {_short(r.reason, 90)}" if r.reason else ""
-            lines.append(f"{lab}: run {r.status.upper()}{why}")
+        if r.status == "ok":
+            continue
+        last = _last_time(r)
+        upto = f"data to t = {last:.3f} s" if last is not None else "no data"
+        if r.status == "unfinished":
+            why = "the file has no footer: its writer stopped"
+        else:
+            why = _short(r.reason, 70) if r.reason else ""
+        text = f"{lab}: run {r.status.upper()}, {upto}" + (f" ({why})" if why else "")
+        lines.extend(textwrap.wrap(text, 78))
     return lines
 
 
 def _unique_labels(runs, labels):
+    """Labels per run; labels that repeat get the file name, then a number."""
     if labels is None:
         labels = [run_label(r) for r in runs]
     else:
         labels = [str(x) for x in labels]
         if len(labels) != len(runs):
-            raise InputError(f"{len(labels)} labels for {len(runs)} runs; give one label per run",
-                             key="--label")
-    out = []
+            raise InputError(f"{len(labels)} label{'s' if len(labels) != 1 else ''} for {len(runs)} runs; "
+                             "give --label once per run, in order", key="--label")
+    counts = {lab: labels.count(lab) for lab in labels}
+    out: list[str] = []
     for r, lab in zip(runs, labels):
-        if lab in out:
+        if counts[lab] > 1:
             lab = f"{lab} [{Path(r.path).name}]"
-        k = 2
-        base = lab
+        base, k = lab, 2
         while lab in out:
             lab = f"{base} #{k}"
             k += 1
@@ -640,8 +684,9 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
     Returns
     -------
     dict
-        ``path`` (str), ``panels`` (list of panel titles), ``lines`` (number of
-        data lines drawn), ``runs`` (labels), ``title``, ``nose_strut`` and
+        ``path`` (str), ``panels`` (list of panel titles), ``ylabels`` (their
+        y-axis labels), ``legend`` (the figure legend's entries), ``lines``
+        (number of data lines drawn), ``runs`` (labels), ``title``, ``nose_strut`` and
         ``main_strut`` (default panels, else None), ``obstacle_markers``
         ({'nose': n, 'main': n} spans marked), ``status`` (per run).
 
@@ -707,7 +752,9 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
         if panel.from_zero:
             lo, hi = ax.get_ylim()
             if lo > 0:
-                ax.set_ylim(0.0, hi)
+                top = max((float(np.nanmax(ln.get_ydata())) for ln in ax.get_lines() if len(ln.get_ydata())),
+                          default=hi)
+                ax.set_ylim(0.0, max(hi, 1.08 * top))
         if panel.zero:
             lo, hi = ax.get_ylim()
             if lo < 0 < hi:
@@ -728,8 +775,17 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
                 ax.legend(handles=handles, loc="lower right", bbox_to_anchor=(1.0, 0.995), ncol=len(handles),
                           fontsize=8, frameon=False, handlelength=2.6, borderaxespad=0.1,
                           columnspacing=1.2)
+    # a run that stopped early: the axis spans the planned duration, a line marks where it stopped
+    stopped = [(i, _last_time(r)) for i, r in enumerate(runs) if r.status != "ok" and _last_time(r) is not None]
+    planned = [d for d in (_meta_json(r, "scenario", "duration_s") for r in runs if r.status != "ok")
+               if isinstance(d, (int, float)) and d > 0]
+    if planned and math.isfinite(t_min):
+        t_max = max(t_max, max(planned))
     if math.isfinite(t_min) and t_max > t_min:
         axes[-1].set_xlim(t_min, t_max)
+    for i, t_stop in stopped:
+        for ax in axes:
+            ax.axvline(t_stop, color=colors[i], lw=1.2, ls=(0, (1, 1)), zorder=3)
     _mark_obstacles(axes, nose_spans, main_spans)
     axes[-1].set_xlabel("Time [s]", fontsize=9)
 
@@ -740,6 +796,8 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
     if any(p.band for p in panels):
         fig_handles.append(Patch(facecolor="0.93", edgecolor=BAND_COLOR, ls=":",
                                  label=f"±{COMFORT_G:g} g comfort band"))
+    if stopped:
+        fig_handles.append(Line2D([], [], color="0.3", lw=1.2, ls=(0, (1, 1)), label="run stopped"))
     if nose_spans:
         fig_handles.append(Patch(facecolor=NOSE_SPAN, alpha=0.45, label="nose gear on obstacle"))
     if main_spans:
@@ -759,6 +817,8 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
     return {
         "path": str(out),
         "panels": [p.title for p in panels],
+        "ylabels": [p.ylabel for p in panels],
+        "legend": [h.get_label() for h in fig_handles],
         "lines": drawn,
         "runs": labels,
         "title": head,
