@@ -1,5 +1,108 @@
 """The ``taxi-sim sweep`` and ``taxi-sim plot-sweep`` sub-commands (registered by :mod:`taxi_sim.cli`)."""
 
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .errors import InputError
+
 
 def add_sweep_commands(sub) -> None:
     """Add the sweep sub-commands to the parser."""
+    s = sub.add_parser(
+        "sweep", help="run every case of a sweep file (speeds x runways x tire models x aircraft values)",
+        description="Expand a sweep file (scenarios/sweeps/*.yaml: a base scenario and the axes to vary) into "
+                    "cases and run them in local worker processes or on a Dask cluster. Each case's record goes "
+                    "to OUT/cases/<id>.json as it finishes; a re-run skips the cases already done. The table of "
+                    "peaks is OUT/results.csv (and results.parquet with pyarrow). Exit status 1 when a case "
+                    "failed (the others still ran), 2 for a bad sweep file or option.",
+        epilog="example: taxi-sim sweep scenarios/sweeps/benchmark-speeds.yaml --out out/sweep-benchmark")
+    s.add_argument("sweep", help="sweep file (scenarios/sweeps/*.yaml)")
+    s.add_argument("--workers", "-j", help="local worker processes (default: the CPU count; 1 runs in this process)")
+    s.add_argument("--scheduler", help="address of a Dask scheduler (tcp://host:8786) to run the cases on; needs "
+                                       "taxi-sim[dask], and the workers must see the input files")
+    s.add_argument("--out", "-o", help="output folder (default: out/sweep-<sweep file name>)")
+    s.add_argument("--keep-mcap", action="store_true", help="keep each case's time history in OUT/mcap/<id>.mcap")
+    s.add_argument("--quiet", "-q", action="store_true", help="no progress lines")
+    s.set_defaults(func=cmd_sweep)
+
+    p = sub.add_parser(
+        "plot-sweep", help="figure of a sweep's peak accelerations and gear loads against speed",
+        description="Plot pilot-station and CG peak acceleration (with the 0.4 g threshold) and peak main and nose "
+                    "gear vertical load against speed from a sweep's results.csv: colour by profile, line style "
+                    "by tire model, the critical speed (largest peak on each line) marked. Prints the critical "
+                    "speeds as a Markdown table.",
+        epilog="example: taxi-sim plot-sweep out/sweep-benchmark/results.csv -o sweep.png")
+    p.add_argument("results", help="results.csv written by taxi-sim sweep")
+    p.add_argument("--output", "-o", required=True, help="figure to write (.png, .pdf, .svg)")
+    p.add_argument("--units", choices=("us", "si"), default="us", help="units of the figure (default us)")
+    p.add_argument("--title", help="figure title")
+    p.set_defaults(func=cmd_plot_sweep)
+
+
+def cmd_sweep(args) -> int:
+    from .sweep import load_sweep, run_sweep
+
+    workers = None
+    if args.workers is not None:
+        try:
+            workers = int(args.workers)
+        except ValueError:
+            raise InputError(f"expected a whole number of worker processes, got {args.workers!r}",
+                             key="--workers") from None
+        if workers < 1:
+            raise InputError("must be at least 1", key="--workers")
+        if args.scheduler:
+            raise InputError("give --workers or --scheduler, not both (a Dask cluster has its own workers)",
+                             key="--workers")
+    sweep = load_sweep(args.sweep)
+    out = Path(args.out) if args.out else Path("out") / f"sweep-{Path(args.sweep).stem}"
+    if out.exists() and not out.is_dir():
+        raise InputError("is a file; give a folder", file=str(out), key="--out")
+    progress = None if args.quiet else _progress(sweep, out)
+    result = run_sweep(sweep, out, workers=workers, scheduler=args.scheduler, keep_mcap=args.keep_mcap,
+                       progress=progress)
+    if not args.quiet:
+        print(f"taxi-sim sweep: {sweep.name}: {len(sweep.cases)} cases, {result.ran} run now, {result.skipped} "
+              f"done before, {result.failed} failed")
+        for f in result.files:
+            print(f"  wrote {f}")
+    return 1 if result.failed else 0
+
+
+def _progress(sweep, out):
+    def show(event, **info):
+        if event == "start":
+            print(f"taxi-sim sweep: {sweep.name}: {info['total']} cases, {info['skipped']} already done in "
+                  f"{out}, {info['todo']} to run on {info['where']}", file=sys.stderr)
+            return
+        row, n = info["record"]["row"], info["total"]
+        status = "ok" if row["status"] == "ok" else "FAILED"
+        cpu = f"{row['cpu_s']:6.2f} s CPU" if row.get("cpu_s") is not None else " " * 12
+        tail = f"{info['failed']} failed, {_clock(info['left_s'])} left" if info["done"] < n else \
+            f"{info['failed']} failed"
+        line = f"  [{info['done']:>{len(str(n))}}/{n}] {status:<6} {row['case_id']}  {cpu}  ({tail})"
+        if row["status"] != "ok":
+            line += f"\n      {row['error']}"
+        print(line, file=sys.stderr, flush=True)
+
+    return show
+
+
+def _clock(seconds: float) -> str:
+    s = int(round(seconds))
+    return f"about {s // 60} min {s % 60:02d} s" if s >= 60 else f"about {s} s"
+
+
+def cmd_plot_sweep(args) -> int:
+    from .plots.sweep import critical_table, sweep_figure
+    from .plots.timehistory import check_output
+    from .sweep import read_results
+
+    out = check_output(args.output)
+    rows = read_results(args.results)
+    sweep_figure(rows, out, units=args.units, title=args.title)
+    print(critical_table(rows, units=args.units))
+    print(f"wrote {out}")
+    return 0

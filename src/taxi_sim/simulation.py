@@ -218,10 +218,14 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         integrator = "compiled" if compiled.ENABLED and _jit_enabled() else "scipy"
     if integrator not in ("compiled", "scipy"):
         raise ValueError(f"integrator must be 'auto', 'compiled' or 'scipy', not {integrator!r}")
-    cpu0, wall0 = time.process_time(), time.perf_counter()
+    wall0 = time.perf_counter()
     model = model or build_model(scenario, tire_model)
+    c_load = time.process_time()
+    _load_tire_kernels(model)
+    cpu0 = time.process_time()
     tr = trim(model)
     cpu_trim = time.process_time() - cpu0
+    load = cpu0 - c_load
     n = model.n
     y0 = np.concatenate([tr.position, np.zeros(n)])
     max_step, length = step_bound(model, tr, scenario.duration)
@@ -241,9 +245,12 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     model.counters.rhs_evaluations = model.counters.tire_calls = model.counters.output_evaluations = 0
     status, reason, fault = "ok", "", None
     written = 0
-    cpu1 = time.process_time()
+    sink_cpu = [0.0]
+    cpu_setup = time.process_time()
     stepper = (_CompiledStepper if integrator == "compiled" else _ScipyStepper)(
         model, tr, y0, scenario, max_step, sample_t)
+    cpu1 = time.process_time()
+    setup = cpu1 - cpu_setup + load
     try:
         for ts, Y, parts in stepper.batches():
             out = assemble(model, tr.position, ts, Y, parts) if parts is not None else batch(model, tr.position, ts, Y)
@@ -251,8 +258,10 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
             _check_faults(model, ts, out)
             out.pop("_surface_above_axle")
             peaks.update(ts, out)
+            c_sink = time.process_time()
             for s in sinks:
                 s.write(ts, out)
+            sink_cpu[0] += time.process_time() - c_sink
             if keep:
                 kept.append(out)
             if progress is not None:
@@ -261,17 +270,25 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         status, reason, fault = "failed", str(exc), exc
     except KeyboardInterrupt as exc:
         status, reason = "interrupted", getattr(exc, "reason", "interrupted by the user (SIGINT)")
-        stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written)
+        stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu[0])
+        stats["setup_cpu_s"] = setup
         for s in sinks:
             s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
         raise
-    stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written)
+    stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu[0])
+    stats["setup_cpu_s"] = setup
     for s in sinks:
         s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
     times, outs = _concat(kept, sample_t[:written]) if keep else (sample_t[:written], {})
     result = RunResult(scenario, model, tr, times, outs, stats, peaks.as_dict(), status, reason, metadata)
     result.fault = fault
     return result
+
+
+def _load_tire_kernels(model) -> None:
+    """One call of the tire model, so that loading its compiled code is not counted as trim."""
+    _, px, pz, tires = model._groups[0]
+    tires.evaluate(px, pz, np.zeros(len(tires)), np.full(len(tires), 1e3))
 
 
 def _jit_enabled() -> bool:
@@ -335,6 +352,20 @@ class _CompiledStepper:
         self.K = np.empty((7, len(y0)))
         self.counters = np.zeros(3, dtype=np.int64)
         self.t = 0.0
+        self._load()
+
+    def _load(self):
+        """Call each compiled function once on the real arguments (loads the cached code, or compiles)."""
+        c, sc = self.c, self.scenario
+        y, f = self.y.copy(), np.empty_like(self.y)
+        c.rhs(0.0, y, self.P, f, self.wbuf, self.sbuf)
+        c.initial_step(0.0, y, f, sc.duration, self.max_step, sc.rtol, sc.atol, self.P, self.wbuf, self.sbuf)
+        Y = np.empty((2, len(y)))
+        c.dopri5(0.0, y, f, 1e-6, sc.duration, sc.rtol, sc.atol, self.max_step, self.P, self.sample_t, 1, Y, 1, 0,
+                 np.zeros(3, dtype=np.int64), self.wbuf, self.sbuf, self.K, c.DP_A, c.DP_B, c.DP_C, c.DP_E, c.DP_P)
+        c.batch_outputs(self.sample_t[:1], y[None, :], self.P, np.empty((1, self.model.n)),
+                        np.empty((1, c.N_ROWS, self.model.n_wheels)),
+                        np.empty((1, len(c.STRUT_ROWS), self.model.n_struts)))
 
     def batches(self):
         c, sc, m = self.c, self.scenario, self.model
@@ -383,11 +414,12 @@ class _CompiledStepper:
         return steps, evals, evals * self.model.n_wheels
 
 
-def _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written):
+def _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu=0.0):
     steps, evals, tire_calls = stepper.counts()
+    cpu = time.process_time() - cpu1
     return {"steps": steps, "rhs_evaluations": evals, "tire_calls": tire_calls,
             "output_samples": written, "output_samples_planned": n_samples,
-            "cpu_s": time.process_time() - cpu1, "trim_cpu_s": cpu_trim, "wall_s": time.perf_counter() - wall0,
+            "cpu_s": cpu - sink_cpu, "output_writing_cpu_s": sink_cpu, "trim_cpu_s": cpu_trim, "wall_s": time.perf_counter() - wall0,
             "max_step_s": max_step, "step_length_m": length, "t_end_s": float(stepper.t)}
 
 

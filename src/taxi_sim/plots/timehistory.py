@@ -16,9 +16,11 @@ one line style per strut or station. The default figure has five panels:
 (e) strokes of those two struts (compression positive).
 
 Obstacles (the runway metadata's ``obstacles_m``) are marked by the times the
-nose gear axle and the main gear axle (of the strut in panel c) are over each
-obstacle, from the wheels' ``x_m`` series: a light span from the axle reaching
-the obstacle's start to its passing the obstacle's end, with a line at the start.
+gear are over each one, from the wheels' own ``x_m`` series: a light span from
+the nose gear axle reaching the obstacle's start to its leaving the obstacle's
+end ("nose gear on obstacle"), and one from the leading main axle reaching the
+start to the trailing main axle leaving the end ("main gear on obstacle"), each
+with a dashed line where it starts.
 
 With ``signals``, glob patterns over ``topic.field`` names choose what is drawn
 instead: one panel per distinct field name, every matching topic in it.
@@ -596,7 +598,7 @@ def _speed_text(run):
     return f"{v / 0.514444444444:.0f} kn"
 
 
-def _default_title(runs, labels):
+def _default_title(runs):
     """Two lines: the scenario name(s); then aircraft, runway, speed and the tire models."""
     names = list(dict.fromkeys(_meta(r, "scenario", "name") or Path(r.path).stem for r in runs))
     parts = []
@@ -703,7 +705,7 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
     if units not in ("us", "si"):
         raise InputError(f"unknown unit system {units!r}; use 'us' or 'si'", key="--units")
     out = check_output(out_path)
-    runs = [r for r in (load_runs([x])[0] if isinstance(x, (str, os.PathLike)) else x for x in runs)]
+    runs = [load_runs([r])[0] if isinstance(r, (str, os.PathLike)) else r for r in runs]
     if not runs:
         raise InputError("no run to plot; give at least one MCAP file")
     for r in runs:
@@ -766,8 +768,8 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
         ax.set_ylabel(panel.ylabel, fontsize=9)
         # panel legend: what the line styles (or, for one run with signals, the colours) mean
         if len(keys) > 1 or (signals and len(runs) == 1 and keys):
-            handles = [Line2D([], [], color=c or "0.25", ls=st, lw=1.3, label=k)
-                       for k, (st, c) in keys.items()]
+            handles = [Line2D([], [], color=c or "0.25", ls=st, lw=1.3, label=name)
+                       for name, (st, c) in keys.items()]
             if signals:  # possibly many topics: beside the panel, never over the data
                 ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7.5,
                           frameon=False, handlelength=2.6, borderaxespad=0.0)
@@ -808,12 +810,15 @@ def plot_runs(runs, out_path, signals=None, units="us", labels=None, title=None)
         fig.legend(handles=fig_handles, loc="outside lower center", ncol=max(ncol, 1), fontsize=8.5,
                    frameon=False, handlelength=2.2, columnspacing=1.4)
 
-    head = title or _default_title(runs, labels)
+    head = title or _default_title(runs)
     status = _status_lines(runs, labels)
     if status:  # an unfinished or failed run says so, whatever the title
         head = head + "\n" + "\n".join(status)
     fig.suptitle(head, fontsize=10, fontweight="bold", linespacing=1.35)
-    fig.savefig(out, dpi=DPI, metadata=_file_metadata(out, head))
+    import matplotlib
+
+    with matplotlib.rc_context({"pdf.fonttype": 42}):  # TrueType in PDFs: text stays text for reports
+        fig.savefig(out, dpi=DPI, metadata=_file_metadata(out, head))
     return {
         "path": str(out),
         "panels": [p.title for p in panels],

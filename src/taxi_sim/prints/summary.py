@@ -54,8 +54,10 @@ def run_summary(result, output_path=None, units: str = "us") -> str:
     lines.append(f"Solver: RK45, {st['steps']:,} steps, {st['rhs_evaluations']:,} evaluations, "
                  f"{st['tire_calls']:,} tire-model calls, max step {1e3 * st['max_step_s']:.2f} ms "
                  f"({_len(st['step_length_m'], units)} of travel)")
-    lines.append(f"CPU time: {st['cpu_s']:.3f} s (trim {st['trim_cpu_s']:.3f} s); "
-                 f"real-time factor {sc.duration / max(st['cpu_s'], 1e-9):.1f}")
+    lines.append(f"CPU time: simulation {st['cpu_s']:.3f} s (real-time factor "
+                 f"{st['t_end_s'] / max(st['cpu_s'], 1e-9):.0f}), trim {st['trim_cpu_s']:.3f} s, "
+                 f"writing the output {st.get('output_writing_cpu_s', 0.0):.3f} s, loading the compiled code "
+                 f"{st.get('setup_cpu_s', 0.0):.3f} s")
     if output_path:
         lines.append(f"Output: {output_path} ({st['output_samples']:,} samples at {sc.output_rate:g} Hz)")
     if result.status != "ok":
