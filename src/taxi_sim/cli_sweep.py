@@ -72,6 +72,8 @@ def cmd_sweep(args) -> int:
 
 
 def _progress(sweep, out):
+    width = max(len(c.id) for c in sweep.cases)
+
     def show(event, **info):
         if event == "start":
             print(f"taxi-sim sweep: {sweep.name}: {info['total']} cases, {info['skipped']} already done in "
@@ -82,7 +84,7 @@ def _progress(sweep, out):
         cpu = f"{row['cpu_s']:6.2f} s CPU" if row.get("cpu_s") is not None else " " * 12
         tail = f"{info['failed']} failed, {_clock(info['left_s'])} left" if info["done"] < n else \
             f"{info['failed']} failed"
-        line = f"  [{info['done']:>{len(str(n))}}/{n}] {status:<6} {row['case_id']}  {cpu}  ({tail})"
+        line = f"  [{info['done']:>{len(str(n))}}/{n}] {status:<6} {row['case_id']:<{width}}  {cpu}  ({tail})"
         if row["status"] != "ok":
             line += f"\n      {row['error']}"
         print(line, file=sys.stderr, flush=True)

@@ -84,11 +84,10 @@ def pack(model):
         nd, nf, sl = tires.nodes_d, tires.nodes_f, np.ascontiguousarray(tires.slopes)
     runway = model.runway
     side = np.array([0 if runway.profile_for(y) is runway.left else 1 for y in model.wheel_y], dtype=np.int64)
-    left, right = runway.left, runway.right
+    (lx, lz), (rx, rz) = model.profile_arrays["left"], model.profile_arrays["right"]
     return (sc, np.ascontiguousarray(model.T), np.ascontiguousarray(model.S), model.mass_air.copy(), modal,
             strut, model.wheel_strut.astype(np.int64), side, model.wheel_offset_x.copy(), tire_p,
-            np.ascontiguousarray(nd), np.ascontiguousarray(nf), sl,
-            left.padded_x, left.padded_z, right.padded_x, right.padded_z)
+            np.ascontiguousarray(nd), np.ascontiguousarray(nf), sl, lx, lz, rx, rz)
 
 
 @njit(cache=True)

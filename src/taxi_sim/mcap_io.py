@@ -849,8 +849,9 @@ def read_mcap(path: str | os.PathLike) -> McapRun:
                 elif isinstance(rec, Footer):
                     footer = rec
     if header is None:
-        detail = f": {error}" if error is not None else ""
-        raise InputError(f"not an MCAP file (no header){detail}", file=path)
+        size = os.path.getsize(path)
+        what = "an empty file" if size == 0 else f"{size} bytes that do not start with the MCAP magic"
+        raise InputError(f"not an MCAP file ({what}); expected a file written by taxi-sim run", file=path)
     run.library = header.library
     run.profile = header.profile
 

@@ -114,15 +114,18 @@ class AircraftModel:
     # ------------------------------------------------------------------
     def _profile_groups(self, runway):
         """Wheels grouped by the profile under them: [(wheel indices, px, pz, tire set)]."""
+        self.profile_arrays = {"left": simplified(runway.left.padded_x, runway.left.padded_z)}
+        self.profile_arrays["right"] = self.profile_arrays["left"] if runway.is_uniform else \
+            simplified(runway.right.padded_x, runway.right.padded_z)
         if runway.is_uniform:
-            p = runway.left
-            return [(np.arange(self.n_wheels), p.padded_x, p.padded_z, self.tires)]
+            px, pz = self.profile_arrays["left"]
+            return [(np.arange(self.n_wheels), px, pz, self.tires)]
         groups = []
-        for side in (runway.left, runway.right):
+        for name, side in (("left", runway.left), ("right", runway.right)):
             idx = np.array([i for i, y in enumerate(self.wheel_y) if runway.profile_for(y) is side])
             if idx.size:
                 tires = type(self.tires)([self.tires.tires[i] for i in idx])
-                groups.append((idx, side.padded_x, side.padded_z, tires))
+                groups.append((idx, *self.profile_arrays[name], tires))
         return groups
 
     def static_strut_loads(self) -> np.ndarray:
@@ -324,3 +327,30 @@ class AircraftModel:
             w = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(dd))])
             out[:, i] = np.interp(d, dd, w)
         return out
+
+
+#: Consecutive elements whose directions differ by less than this angle [rad] are one element.
+COLLINEAR_ANGLE = 1e-12
+
+
+def simplified(x, z):
+    """A profile's vertices without interior vertices on a straight line (the same surface).
+
+    A measured or resampled profile may give a straight stretch as many
+    vertices; the tire window then holds many elements where one would do.
+    Vertices whose two elements differ in direction by less than
+    :data:`COLLINEAR_ANGLE` are dropped (vertical faces are kept), so the cost
+    of a call depends on the geometry, not on how densely it was sampled.
+    """
+    x = np.asarray(x, dtype=float)
+    z = np.asarray(z, dtype=float)
+    if len(x) < 3:
+        return np.ascontiguousarray(x), np.ascontiguousarray(z)
+    dx, dz = np.diff(x), np.diff(z)
+    length = np.hypot(dx, dz)
+    cross = dx[:-1] * dz[1:] - dz[:-1] * dx[1:]
+    dot = dx[:-1] * dx[1:] + dz[:-1] * dz[1:]
+    straight = (np.abs(cross) <= COLLINEAR_ANGLE * length[:-1] * length[1:]) & (dot > 0) \
+        & (dx[:-1] > 0) & (dx[1:] > 0)
+    keep = np.concatenate([[True], ~straight, [True]])
+    return np.ascontiguousarray(x[keep]), np.ascontiguousarray(z[keep])

@@ -63,7 +63,7 @@ COLUMN_UNITS = {"length": "m", "force": "N", "mass": "kg", "inertia": "kg_m2", "
 SCENARIO_AXES = {"speed": ("speed", "speed_mps"), "start_x": ("length", "start_x_m")}
 TOP_KEYS = ("name", "description", "base", "mode", "axes", "start_x", "duration", "output", "solver")
 MAX_CASES = 100_000
-CONNECT_TIMEOUT_S = 10
+CONNECT_TIMEOUT_S = 5
 
 
 # ============================================================================ the sweep file
@@ -157,12 +157,13 @@ def load_sweep(path) -> Sweep:
     axes = tuple(_axis(axes_sec, key, aircraft) for key in axes_sec.keys())
     if "start_x" in sec and "start_x" in axes_sec:
         raise sec.error("start_x", "is also an axis; give it in one place")
-    after = _after_obstacle(sec)
+    relative = (_relative(sec, "start_x", "before_obstacle", "length"),
+                _relative(sec, "duration", "after_obstacle", "time"))
     combos = _combinations(axes, mode, axes_sec)
     runways = {}
     cases = []
     for index, combo in enumerate(combos):
-        cases.append(_make_case(index, axes, combo, base, aircraft, runways, after, sec))
+        cases.append(_make_case(index, axes, combo, base, aircraft, runways, relative, sec))
     return Sweep(path=str(path), name=sec.string("name", Path(path).stem), mode=mode, axes=axes,
                  cases=tuple(cases), description=sec.string("description", ""))
 
@@ -170,7 +171,7 @@ def load_sweep(path) -> Sweep:
 def _scenario_overrides(sec: Section, base):
     """Top-level overrides of the base scenario: start_x, a fixed duration, output.rate, solver.*."""
     changes = {}
-    if "start_x" in sec:
+    if "start_x" in sec and not isinstance(sec.raw("start_x"), dict):
         changes["start_x"] = sec.quantity("start_x", "length")
     if "duration" in sec and not isinstance(sec.raw("duration"), dict):
         changes["duration"] = sec.quantity("duration", "time", positive=True)
@@ -188,13 +189,13 @@ def _scenario_overrides(sec: Section, base):
     return base.with_(**changes)
 
 
-def _after_obstacle(sec: Section):
-    """``duration: {after_obstacle: 1 s}`` -> 1.0; a fixed duration or none -> None."""
-    if "duration" not in sec or not isinstance(sec.raw("duration"), dict):
+def _relative(sec: Section, key: str, sub: str, kind: str):
+    """``key: {sub: value}`` -> the value in SI; a plain value or no key -> None."""
+    if key not in sec or not isinstance(sec.raw(key), dict):
         return None
-    d = sec.section("duration")
-    d.check_keys(("after_obstacle",), ("after_obstacle",))
-    return d.quantity("after_obstacle", "time", nonnegative=True)
+    d = sec.section(key)
+    d.check_keys((sub,), (sub,))
+    return d.quantity(sub, kind, nonnegative=True)
 
 
 # ---------------------------------------------------------------------------- axes
@@ -410,7 +411,7 @@ def _strut_with(strut, name, value, key):
 
 
 # ---------------------------------------------------------------------------- cases
-def _make_case(index, axes, combo, base, aircraft, runways, after, sec) -> Case:
+def _make_case(index, axes, combo, base, aircraft, runways, relative, sec) -> Case:
     from .runway import load_runway
 
     changes, overrides = {}, []
@@ -425,11 +426,15 @@ def _make_case(index, axes, combo, base, aircraft, runways, after, sec) -> Case:
     if scenario.runway not in runways:
         runways[scenario.runway] = load_runway(scenario.runway)
     runway = runways[scenario.runway]
+    before, after = relative
+    spans = runway.left.obstacles() + runway.right.obstacles()
+    for key, value in (("start_x", before), ("duration", after)):
+        if value is not None and not spans:
+            raise sec.error(key, f"a start or duration relative to the obstacle needs one, and runway "
+                                 f"{runway.name!r} has none; give a fixed {key}")
+    if before is not None:
+        scenario = scenario.with_(start_x=min(s for s, _ in spans) - before)
     if after is not None:
-        spans = runway.left.obstacles() + runway.right.obstacles()
-        if not spans:
-            raise sec.error("duration", f"'after_obstacle' needs an obstacle, and runway {runway.name!r} has none; "
-                                        "give a fixed duration")
         wheelbase = ac.nose_strut.x - min(s.x for s in ac.struts)
         radius = max(w.tire.outside_radius for w in ac.wheels)
         clear = max(e for _, e in spans) + radius + wheelbase - scenario.start_x
@@ -498,7 +503,10 @@ def run_case(case: Case, mcap_dir: str | None = None) -> dict:
     Returns
     -------
     dict
-        ``row`` (the CSV row: inputs, status, error, peaks, solver figures),
+        ``row`` (the CSV row: inputs, status, error, peaks, solver figures;
+        ``cpu_s`` the CPU time of the whole case, loading the files, building
+        the model and writing the MCAP file included, ``sim_cpu_s`` that of
+        trim and integration, ``wall_s`` the run's real time),
         ``worker``, ``started_utc``, ``finished_utc``.  A run whose status is
         'failed', bad input found only when the case is built (a start too
         close to the profile's end, say) or any exception gives status
@@ -509,7 +517,7 @@ def run_case(case: Case, mcap_dir: str | None = None) -> dict:
     from .simulation import build_model, simulate
     from .sinks import McapSink
 
-    started = _now()
+    started, cpu0 = _now(), time.process_time()
     row = {"case_id": case.id, "status": "failed", "error": "", **case.inputs}
     sink = None
     try:
@@ -525,6 +533,7 @@ def run_case(case: Case, mcap_dir: str | None = None) -> dict:
         if sink is not None and isinstance(exc, SimulationError):
             sink.abort("failed", str(exc))
         row["error"] = str(exc) if isinstance(exc, (InputError, SimulationError)) else f"{type(exc).__name__}: {exc}"
+    row["cpu_s"] = time.process_time() - cpu0
     return {"row": row, "worker": f"{socket.gethostname()}:{os.getpid()}", "started_utc": started,
             "finished_utc": _now()}
 
@@ -546,7 +555,7 @@ def _peak_columns(result, aircraft) -> dict:
     for name, d in p["wheels"].items():
         cols[f"wheel.{name}.hop"] = d["hop"]
         cols[f"wheel.{name}.tire_bottomed"] = d["tire_bottomed"]
-    cols.update(cpu_s=st["cpu_s"] + st["trim_cpu_s"], wall_s=st["wall_s"], steps=st["steps"],
+    cols.update(sim_cpu_s=st["cpu_s"] + st["trim_cpu_s"], wall_s=st["wall_s"], steps=st["steps"],
                 t_end_s=st["t_end_s"])
     return cols
 
@@ -594,6 +603,7 @@ def run_sweep(sweep: Sweep, out_dir, *, workers: int | None = None, scheduler: s
     -------
     SweepOutcome
     """
+    runner = _dask_runner(scheduler) if scheduler else _local_runner(workers)
     out = Path(out_dir).resolve()
     cases_dir = out / "cases"
     cases_dir.mkdir(parents=True, exist_ok=True)
@@ -606,7 +616,6 @@ def run_sweep(sweep: Sweep, out_dir, *, workers: int | None = None, scheduler: s
             rows[case.id] = rec["row"]
         else:
             todo.append(case)
-    runner = _dask_runner(scheduler) if scheduler else _local_runner(workers)
     progress = progress or (lambda event, **info: None)
     progress("start", total=len(sweep.cases), skipped=len(rows), todo=len(todo), where=runner.where)
     t0, done, failed = time.perf_counter(), 0, 0

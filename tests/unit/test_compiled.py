@@ -89,3 +89,24 @@ def test_compiled_and_scipy_runs_agree_within_tolerance(tire_model):
     np.testing.assert_allclose(a["/strut/nose"]["force_N"], b["/strut/nose"]["force_N"], rtol=1e-4, atol=20.0)
     assert a.peaks["struts"]["main-left"]["max_vertical_N"] == pytest.approx(
         b.peaks["struts"]["main-left"]["max_vertical_N"], rel=1e-5)
+
+
+def test_simplified_profile_is_the_same_surface():
+    from taxi_sim.model import simplified
+
+    x = np.array([0.0, 1.0, 2.0, 2.0, 3.0, 3.5, 4.0, 6.0, 6.0, 7.0])
+    z = np.array([0.0, 0.0, 0.0, 0.1, 0.2, 0.25, 0.3, 0.3, 0.0, 0.0])
+    fine_x = np.union1d(np.linspace(0, 7, 7001), x)
+    fine_z = np.interp(fine_x, x, z)
+    # keep the vertical faces: rebuild with both sides at 2.0 and 6.0
+    fx = np.concatenate([fine_x[fine_x < 2], [2.0, 2.0], fine_x[(fine_x > 2) & (fine_x < 6)], [6.0, 6.0],
+                         fine_x[fine_x > 6]])
+    fz = np.concatenate([fine_z[fine_x < 2], [0.0, 0.1], 0.1 + 0.1 * (fine_x[(fine_x > 2) & (fine_x < 6)] - 2).clip(0, 2),
+                         [0.3, 0.0], fine_z[fine_x > 6]])
+    sx, sz = simplified(fx, fz)
+    np.testing.assert_allclose(sx, [0.0, 2.0, 2.0, 4.0, 6.0, 6.0, 7.0], atol=1e-12)
+    np.testing.assert_allclose(sz, [0.0, 0.0, 0.1, 0.3, 0.3, 0.0, 0.0], atol=1e-12)
+    # a gently curved profile keeps every vertex
+    cx = np.linspace(0, 10, 1001)
+    cz = 1e-4 * cx ** 2
+    assert len(simplified(cx, cz)[0]) == len(cx)
