@@ -64,6 +64,7 @@ SCENARIO_AXES = {"speed": ("speed", "speed_mps"), "start_x": ("length", "start_x
 TOP_KEYS = ("name", "description", "base", "mode", "axes", "start_x", "duration", "output", "solver")
 MAX_CASES = 100_000
 CONNECT_TIMEOUT_S = 5
+TEXT_COLUMNS = ("case_id", "runway", "tire_model", "status", "error")
 
 
 # ============================================================================ the sweep file
@@ -539,16 +540,22 @@ def run_case(case: Case, mcap_dir: str | None = None) -> dict:
 
 
 def _peak_columns(result, aircraft) -> dict:
-    p, st = result.peaks, result.stats
+    p, st, m = result.peaks, result.stats, result.model
+    static = {n: float(result.trim.tire_vertical[m.wheel_strut == i].sum()) for i, n in enumerate(m.strut_names)}
     cols = {f"peak_{name}_accel_g": g for name, g in p["stations_accel_g"].items()}
     nose = aircraft.nose_strut.name
-    for gear, names in (("nose_gear", [nose]), ("main_gear", [s.name for s in aircraft.struts if s.name != nose])):
-        for q in ("max_vertical_N", "max_abs_drag_N"):
-            cols[f"{gear}.{q}"] = max((p["struts"][n][q] for n in names), default=None)
+    mains = [s.name for s in aircraft.struts if s.name != nose]
+    for gear, names in (("nose_gear", [nose]), ("main_gear", mains)):
+        if names:  # the most loaded strut of the gear: its name, peak and static load
+            top = max(names, key=lambda n: p["struts"][n]["max_vertical_N"])
+            cols.update({f"{gear}.strut": top, f"{gear}.max_vertical_N": p["struts"][top]["max_vertical_N"],
+                         f"{gear}.static_vertical_N": static[top],
+                         f"{gear}.max_abs_drag_N": max(p["struts"][n]["max_abs_drag_N"] for n in names)})
     cols["any_strut_bottomed"] = any(d["bottomed"] for d in p["struts"].values())
     cols["any_tire_bottomed"] = any(d["tire_bottomed"] for d in p["wheels"].values())
     cols["any_wheel_hop"] = any(d["hop"] for d in p["wheels"].values())
     for name, d in p["struts"].items():
+        cols[f"strut.{name}.static_vertical_N"] = static[name]
         for q in ("max_vertical_N", "min_vertical_N", "max_abs_drag_N", "min_stroke_m", "max_stroke_m",
                   "bottomed", "topped_out"):
             cols[f"strut.{name}.{q}"] = d[q]
@@ -757,7 +764,7 @@ def read_results(path) -> list[dict]:
 
     try:
         with open(path, newline="", encoding="utf-8") as f:
-            rows = [{k: value(v) if k not in ("case_id", "runway", "tire_model", "status", "error") else v
+            rows = [{k: v if k in TEXT_COLUMNS or k.endswith(".strut") else value(v)
                      for k, v in r.items()} for r in csv.DictReader(f)]
     except FileNotFoundError:
         raise InputError("no such file", file=str(path)) from None

@@ -5,7 +5,8 @@ incremental vertical acceleration (the magnitude of the signed peak) with
 the 0.4 g comfort threshold; (c) main gear and (d) nose gear peak vertical
 load (the most loaded main strut).  One line per profile and tire model:
 colour by profile (and any other swept input), line style by tire model
-(pneumatic solid, spring dashed).  On every line the **critical speed**, the
+(pneumatic solid, spring dashed); the load panels also show the strut's
+static load at trim (dotted), which taxi lift lowers as speed grows.  On every line the **critical speed**, the
 speed of the largest peak in the swept range, is marked with a larger
 symbol; :func:`critical_speeds` tabulates it, with the first speed at which
 the 0.4 g threshold is reached.  Failed cases are left out (the title says
@@ -93,12 +94,17 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
             x, y = zip(*pts)
             style = dict(color=colors[group], linestyle=MODEL_STYLES.get(model, ":"), linewidth=1.4)
             ax.plot(x, y, marker="o", markersize=2.6, **style)
+            static = col.replace("max_", "static_")
+            if kind == "load" and all(r.get(static) is not None for r in rs):
+                ax.plot([r["speed_mps"] * fs for r in rs], [r[static] * scale for r in rs], color=colors[group],
+                        linestyle=(0, (1, 1.5)), linewidth=0.9, alpha=0.7)
             k = max(range(len(y)), key=y.__getitem__)
             ax.plot(x[k], y[k], marker="D", markersize=6.5, color=colors[group],
                     markerfacecolor="white" if model == "spring" else colors[group], markeredgewidth=1.3)
         if kind == "accel":
             ax.axhline(COMFORT_G, color="0.35", linewidth=1.0, linestyle=(0, (1, 1.5)))
-            ax.text(ax.get_xlim()[0], COMFORT_G, f" {COMFORT_G} g", va="bottom", ha="left", fontsize=8, color="0.3")
+            ax.text(0.99, COMFORT_G, f"{COMFORT_G} g", transform=ax.get_yaxis_transform(), va="bottom", ha="right",
+                    fontsize=8, color="0.3")
             ax.set_ylabel("peak |incremental accel.| [g]", fontsize=9)
         else:
             ax.set_ylabel(f"peak vertical load [{lf}]", fontsize=9)
@@ -112,7 +118,10 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
     handles += [mlines.Line2D([], [], color="0.2", linestyle=MODEL_STYLES.get(m, ":"), linewidth=1.4,
                               label=MODEL_LABELS.get(m, m)) for m in dict.fromkeys(m for _, m in groups)]
     handles.append(mlines.Line2D([], [], color="0.2", marker="D", linestyle="none", markersize=6,
-                                 label="critical speed (largest peak on the line)"))
+                                 label="critical speed: largest peak on the line (open: spring)"))
+    if any(r.get("main_gear.static_vertical_N") is not None for r in rows):
+        handles.append(mlines.Line2D([], [], color="0.2", linestyle=(0, (1, 1.5)), linewidth=0.9,
+                                     label="static (trim) load, less taxi lift"))
     fig.legend(handles=handles, loc="outside lower center", ncol=2, fontsize=8, frameon=False)
     failed = sum(r["status"] != "ok" for r in rows)
     head = title or "Peak responses against forward speed"
