@@ -77,7 +77,7 @@ def _progress(sweep, out):
     def show(event, **info):
         if event == "start":
             print(f"taxi-sim sweep: {sweep.name}: {info['total']} cases, {info['skipped']} already done in "
-                  f"{out}, {info['todo']} to run on {info['where']}", file=sys.stderr)
+                  f"{out}, {info['todo']} to run {info['where']}", file=sys.stderr)
             return
         row, n = info["record"]["row"], info["total"]
         status = "ok" if row["status"] == "ok" else "FAILED"

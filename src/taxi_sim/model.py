@@ -21,6 +21,7 @@ from .aircraft import G0, Aircraft
 from .errors import InputError
 from .gear import StrutArrays, strut_forces
 from .tire import make_tire_set
+from .tire.kernels import njit
 
 
 @dataclass
@@ -329,28 +330,68 @@ class AircraftModel:
         return out
 
 
-#: Consecutive elements whose directions differ by less than this angle [rad] are one element.
-COLLINEAR_ANGLE = 1e-12
+#: Largest change of elevation [m] allowed when dropping vertices of a profile (1 micrometre).
+SIMPLIFY_TOLERANCE = 1e-6
 
 
-def simplified(x, z):
-    """A profile's vertices without interior vertices on a straight line (the same surface).
+def simplified(x, z, tolerance: float = SIMPLIFY_TOLERANCE):
+    """A profile's vertices without those that add nothing: the same surface within ``tolerance``.
 
     A measured or resampled profile may give a straight stretch as many
-    vertices; the tire window then holds many elements where one would do.
-    Vertices whose two elements differ in direction by less than
-    :data:`COLLINEAR_ANGLE` are dropped (vertical faces are kept), so the cost
-    of a call depends on the geometry, not on how densely it was sampled.
+    vertices; the tire window then holds many elements where one would do,
+    and the step bound sees short "features" that are not there.  Vertices
+    are dropped by Douglas-Peucker simplification of each stretch between
+    vertical faces (faces are kept), so that no elevation changes by more
+    than ``tolerance``: the cost of a run depends on the geometry, not on how
+    densely it was sampled.
     """
-    x = np.asarray(x, dtype=float)
-    z = np.asarray(z, dtype=float)
+    x = np.ascontiguousarray(x, dtype=float)
+    z = np.ascontiguousarray(z, dtype=float)
     if len(x) < 3:
-        return np.ascontiguousarray(x), np.ascontiguousarray(z)
-    dx, dz = np.diff(x), np.diff(z)
-    length = np.hypot(dx, dz)
-    cross = dx[:-1] * dz[1:] - dz[:-1] * dx[1:]
-    dot = dx[:-1] * dx[1:] + dz[:-1] * dz[1:]
-    straight = (np.abs(cross) <= COLLINEAR_ANGLE * length[:-1] * length[1:]) & (dot > 0) \
-        & (dx[:-1] > 0) & (dx[1:] > 0)
-    keep = np.concatenate([[True], ~straight, [True]])
+        return x, z
+    keep = np.zeros(len(x), dtype=np.bool_)
+    _douglas_peucker(x, z, tolerance, keep)
     return np.ascontiguousarray(x[keep]), np.ascontiguousarray(z[keep])
+
+
+@njit(cache=True)
+def _douglas_peucker(x, z, tol, keep):
+    n = x.shape[0]
+    keep[0] = True
+    keep[n - 1] = True
+    for i in range(n - 1):  # both vertices of a vertical face stay
+        if x[i + 1] == x[i]:
+            keep[i] = True
+            keep[i + 1] = True
+    stack = np.empty((n, 2), dtype=np.int64)
+    top = 0
+    start = 0
+    for i in range(1, n):  # stretches between kept vertices
+        if keep[i]:
+            if i - start > 1:
+                stack[top, 0] = start
+                stack[top, 1] = i
+                top += 1
+            start = i
+    while top > 0:
+        top -= 1
+        a = stack[top, 0]
+        b = stack[top, 1]
+        slope = (z[b] - z[a]) / (x[b] - x[a])
+        worst = -1.0
+        k = -1
+        for i in range(a + 1, b):
+            d = abs(z[i] - (z[a] + slope * (x[i] - x[a])))
+            if d > worst:
+                worst = d
+                k = i
+        if worst > tol:
+            keep[k] = True
+            if k - a > 1:
+                stack[top, 0] = a
+                stack[top, 1] = k
+                top += 1
+            if b - k > 1:
+                stack[top, 0] = k
+                stack[top, 1] = b
+                top += 1

@@ -118,9 +118,10 @@ def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[floa
 
     Dormand-Prince stages sit at 0, 1/5, 3/10, 4/5, 8/9 and 1 of a step, so
     no gap between them exceeds half a step.  Keeping the travel per step
-    below the shortest feature (a run of equal slope in the traversed part of
-    the profile) and below the shortest static footprint means every feature
-    is seen by at least two stages of the step that crosses it.
+    below the shortest feature (an element of the simplified profile, see
+    :func:`taxi_sim.model.simplified`, in the traversed part) and below the
+    shortest static footprint means every feature is seen by at least two
+    stages of the step that crosses it.
 
     Returns
     -------
@@ -131,22 +132,12 @@ def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[floa
     lengths = []
     x0 = model.start_x + model.wheel_offset_x.min() - model.outside_radius.max()
     x1 = model.start_x + model.speed * duration + model.outside_radius.max()
-    sides = {id(model.runway.left): model.runway.left, id(model.runway.right): model.runway.right}
-    for prof in sides.values():
-        x, z = prof.x, prof.z
+    arrays = {id(a[0]): a for a in model.profile_arrays.values()}
+    for x, z in arrays.values():  # simplified profiles: an element is a feature of equal slope
         dx = np.diff(x)
-        keep = dx > 0
-        if keep.any():
-            slope = np.where(keep, np.diff(z) / np.where(keep, dx, 1.0), np.inf)
-            # runs of equal slope between breaks (a change of slope or a vertical face)
-            brk = np.concatenate([[True], ~np.isclose(slope[1:], slope[:-1], rtol=1e-9, atol=1e-12) | ~keep[1:]
-                                  | ~keep[:-1], [True]])
-            edges = x[np.flatnonzero(brk)]
-            seg = np.diff(edges)
-            mid = 0.5 * (edges[1:] + edges[:-1])
-            inside = (seg > 0) & (edges[1:] > x0) & (edges[:-1] < x1)
-            if inside.any():
-                lengths.append(seg[inside].min())
+        inside = (dx > 0) & (x[1:] > x0) & (x[:-1] < x1)
+        if inside.any():
+            lengths.append(dx[inside].min())
     d = trim_.tire_deflection
     footprint = 2.0 * np.sqrt(np.maximum(2.0 * model.outside_radius * d - d * d, 0.0))
     lengths.append(footprint.min() if footprint.min() > 0 else model.outside_radius.min())

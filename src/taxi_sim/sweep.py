@@ -161,10 +161,9 @@ def load_sweep(path) -> Sweep:
     relative = (_relative(sec, "start_x", "before_obstacle", "length"),
                 _relative(sec, "duration", "after_obstacle", "time"))
     combos = _combinations(axes, mode, axes_sec)
-    runways = {}
-    cases = []
-    for index, combo in enumerate(combos):
-        cases.append(_make_case(index, axes, combo, base, aircraft, runways, relative, sec))
+    context = {"sec": sec, "relative": relative, "runways": {},
+               "aircraft_sha256": _files_digest([aircraft.source] + [t.source for t in aircraft.tires().values()])}
+    cases = [_make_case(index, axes, combo, base, aircraft, context) for index, combo in enumerate(combos)]
     return Sweep(path=str(path), name=sec.string("name", Path(path).stem), mode=mode, axes=axes,
                  cases=tuple(cases), description=sec.string("description", ""))
 
@@ -248,11 +247,10 @@ def _quantities(axes: Section, key: str, kind: str) -> tuple[tuple, tuple]:
     if isinstance(axes.raw(key), dict):
         rng = axes.section(key)
         rng.check_keys(("from", "to", "step"), ("from", "to", "step"))
-        number, unit = _split_quantity(rng.raw("from"))
+        lo, hi, step = rng.quantity("from", kind), rng.quantity("to", kind), rng.quantity("step", kind, positive=True)
+        unit = _split_quantity(rng.raw("from"))[1]  # the values are written in the unit of 'from'
         factor = to_si(f"1 {unit}", kind) if unit else 1.0
-        lo = rng.quantity("from", kind) / factor
-        hi = rng.quantity("to", kind) / factor
-        step = rng.quantity("step", kind, positive=True) / factor
+        lo, hi, step = lo / factor, hi / factor, step / factor
         if hi < lo:
             raise rng.error("to", f"must not be less than 'from' ({rng.raw('from')!r})")
         n = int((hi - lo) / step + 1e-9) + 1
@@ -412,9 +410,10 @@ def _strut_with(strut, name, value, key):
 
 
 # ---------------------------------------------------------------------------- cases
-def _make_case(index, axes, combo, base, aircraft, runways, relative, sec) -> Case:
+def _make_case(index, axes, combo, base, aircraft, context) -> Case:
     from .runway import load_runway
 
+    sec, runways = context["sec"], context["runways"]
     changes, overrides = {}, []
     for axis, k in zip(axes, combo):
         value = axis.values[k]
@@ -425,9 +424,11 @@ def _make_case(index, axes, combo, base, aircraft, runways, relative, sec) -> Ca
     scenario = base.with_(**changes)
     ac = apply_overrides(aircraft, overrides)
     if scenario.runway not in runways:
-        runways[scenario.runway] = load_runway(scenario.runway)
-    runway = runways[scenario.runway]
-    before, after = relative
+        rw = load_runway(scenario.runway)
+        runways[scenario.runway] = rw, _files_digest([rw.source] + [Path(p).read_text(encoding="utf-8")
+                                                                    for p in rw.csv_paths])
+    runway, runway_sha256 = runways[scenario.runway]
+    before, after = context["relative"]
     spans = runway.left.obstacles() + runway.right.obstacles()
     for key, value in (("start_x", before), ("duration", after)):
         if value is not None and not spans:
@@ -440,6 +441,9 @@ def _make_case(index, axes, combo, base, aircraft, runways, relative, sec) -> Ca
         radius = max(w.tire.outside_radius for w in ac.wheels)
         clear = max(e for _, e in spans) + radius + wheelbase - scenario.start_x
         scenario = scenario.with_(duration=float(f"{max(clear, 0.0) / scenario.speed + after:.6g}"))
+        if not scenario.duration > 0:
+            raise sec.error("duration", f"the gear starts past the obstacle of {runway.name!r} and "
+                                        "after_obstacle is 0: nothing to run")
     labels = [axis.labels[k] for axis, k in zip(axes, combo) if len(axis.values) > 1] or \
         [axis.labels[k] for axis, k in zip(axes, combo)]
     inputs = {"speed_mps": scenario.speed, "runway": scenario.runway.stem, "tire_model": scenario.tire_model,
@@ -451,10 +455,9 @@ def _make_case(index, axes, combo, base, aircraft, runways, relative, sec) -> Ca
                      "output_rate_hz": _g(scenario.output_rate), "rtol": _g(scenario.rtol),
                      "atol": _g(scenario.atol), "max_step_s": None if scenario.max_step is None
                      else _g(scenario.max_step)},
-        "aircraft": {"file": Path(ac.path).name, "sha256": _files_digest([aircraft.source] + [
-            t.source for t in aircraft.tires().values()]), "overrides": {k: _g(v) for k, v in overrides}},
-        "runway": {"file": scenario.runway.name, "sha256": _files_digest([runway.source] + [
-            Path(p).read_text(encoding="utf-8") for p in runway.csv_paths])},
+        "aircraft": {"file": Path(ac.path).name, "sha256": context["aircraft_sha256"],
+                     "overrides": {k: _g(v) for k, v in overrides}},
+        "runway": {"file": scenario.runway.name, "sha256": runway_sha256},
     }
     digest = hashlib.sha256(json.dumps(definition, sort_keys=True).encode()).hexdigest()
     readable = "_".join(labels)[:72].strip("_")
@@ -546,10 +549,10 @@ def _peak_columns(result, aircraft) -> dict:
     nose = aircraft.nose_strut.name
     mains = [s.name for s in aircraft.struts if s.name != nose]
     for gear, names in (("nose_gear", [nose]), ("main_gear", mains)):
-        if names:  # the most loaded strut of the gear: its name, peak and static load
+        if names:  # over the gear's struts: the largest peak (and which strut), static load and drag
             top = max(names, key=lambda n: p["struts"][n]["max_vertical_N"])
             cols.update({f"{gear}.strut": top, f"{gear}.max_vertical_N": p["struts"][top]["max_vertical_N"],
-                         f"{gear}.static_vertical_N": static[top],
+                         f"{gear}.static_vertical_N": max(static[n] for n in names),
                          f"{gear}.max_abs_drag_N": max(p["struts"][n]["max_abs_drag_N"] for n in names)})
     cols["any_strut_bottomed"] = any(d["bottomed"] for d in p["struts"].values())
     cols["any_tire_bottomed"] = any(d["tire_bottomed"] for d in p["wheels"].values())
@@ -664,7 +667,7 @@ class _local_runner:
         self.workers = workers or os.cpu_count() or 1
         if self.workers < 1:
             raise InputError("must be at least 1", key="--workers")
-        self.where = "this process" if self.workers == 1 else f"{self.workers} local worker processes"
+        self.where = "in this process" if self.workers == 1 else f"in {self.workers} local worker processes"
 
     def run(self, cases, mcap_dir):
         if self.workers == 1 or len(cases) <= 1:
@@ -698,7 +701,7 @@ class _dask_runner:
             raise InputError(f"cannot reach the Dask scheduler at {address!r} within {CONNECT_TIMEOUT_S} s "
                              f"({type(exc).__name__}: {exc})".replace("\n", " "), key="--scheduler") from None
         n = len(self.client.scheduler_info().get("workers", {}))
-        self.where = f"the Dask cluster at {address} ({n} workers)"
+        self.where = f"on the Dask cluster at {address} ({n} workers)"
 
     def run(self, cases, mcap_dir):
         from dask.distributed import as_completed
@@ -722,9 +725,14 @@ def _outcome(future, case) -> dict:
 
 
 # ============================================================================ results
+#: Columns that close every row, in this order.
+TAIL_COLUMNS = ("cpu_s", "sim_cpu_s", "wall_s", "steps", "t_end_s")
+
+
 def columns(rows) -> list[str]:
-    """CSV columns: the union of the rows' keys, in order of first appearance."""
-    return list(dict.fromkeys(k for r in rows for k in r))
+    """CSV columns: the union of the rows' keys in order of first appearance, the solver figures last."""
+    cols = [k for k in dict.fromkeys(k for r in rows for k in r) if k not in TAIL_COLUMNS]
+    return cols + [k for k in TAIL_COLUMNS if any(k in r for r in rows)]
 
 
 def write_results(rows, out_dir) -> list[Path]:
@@ -744,6 +752,7 @@ def write_results(rows, out_dir) -> list[Path]:
         import pyarrow as pa
         import pyarrow.parquet as pq
     except ImportError:
+        (out / "results.parquet").unlink(missing_ok=True)  # never leave a stale one beside a new CSV
         return files
     table = pa.Table.from_pylist([{k: r.get(k) for k in cols} for r in rows])
     pq.write_table(table, out / "results.parquet")

@@ -97,6 +97,25 @@ def test_a_failing_case_does_not_stop_the_others(tmp_path, capsys):
     assert "| bump-6x3in | spring |" in capsys.readouterr().out
 
 
+def test_a_run_that_fails_part_way_is_recorded_with_its_peaks(tmp_path, capsys):
+    from taxi_sim import read_mcap
+
+    # main struts of 17 in with a soft stop over a 10-ft x 8-in bump at 100 kn: through the stop
+    path = tmp_path / "stop.yaml"
+    path.write_text(f"base: {BASE.as_posix()}\naxes:\n  runway: [{(ROOT / 'tests/data/bump-10ft-8in.yaml').as_posix()}]\n"
+                    "  speed: ['100 kn']\n  aircraft.struts.main-*.stop_stiffness: ['1e3 N/m']\n"
+                    "  aircraft.struts.main-*.stroke: ['17 in', '20 in']\n"
+                    "start_x: 99 m\nduration: 0.6 s\noutput: {rate: 100 Hz}\n")
+    rc, out, err = sweep(capsys, path, "--out", tmp_path / "out", "--workers", "2", "--keep-mcap")
+    assert rc == 1 and "1 failed" in out
+    failed, ok = rows(tmp_path / "out")
+    assert failed["case_id"].startswith("17in_") and failed["status"] == "failed"
+    assert "bottomed through its stop" in failed["error"] and "strut main-" in failed["error"]
+    assert 0.3 < float(failed["t_end_s"]) < 0.6 and float(failed["main_gear.max_vertical_N"]) > 0
+    assert ok["status"] == "ok" and float(ok["t_end_s"]) == pytest.approx(0.6)
+    assert read_mcap(tmp_path / "out" / "mcap" / f"{failed['case_id']}.mcap").status == "failed"
+
+
 def test_resume_skips_finished_cases(tmp_path, capsys):
     path = write_sweep(tmp_path, "  speed: ['50 kn', '70 kn']\n")
     out = tmp_path / "out"
@@ -140,6 +159,10 @@ def test_ids_do_not_depend_on_the_working_folder_or_the_file_name(tmp_path, monk
     ids = [c.id for c in load_sweep(a).cases]
     monkeypatch.chdir(tmp_path / "sub")
     assert [c.id for c in load_sweep("copy.yaml").cases] == ids
+    # a range gives the same cases as the list of its values
+    ranged = write_sweep(tmp_path, "  speed: {from: 60 kn, to: 60 kn, step: 5 kn}\n  aircraft.mass.cg.x: "
+                                   "{from: 0 m, to: 0.5 m, step: 50 cm}\n", name="ranged.yaml")
+    assert [c.id for c in load_sweep(ranged).cases] == ids
     assert ids[0].startswith("0m_") and ids[1].startswith("0.5m_") and ids[0] != ids[1]
 
 
@@ -165,6 +188,8 @@ BAD = [
     ("  aircraft.mass.gross_wieght: ['1 N']\n", "", "aircraft.mass.gross_wieght", "did you mean"),
     ("  aircraft.struts.tail.stroke: ['1 m']\n", "", "aircraft.struts.tail.stroke", "has no value"),
     ("  speed: {from: 60 kn, to: 40 kn, step: 10 kn}\n", "", "axes.speed.to", "must not be less"),
+    ("  speed: {from: 40 kn, to: 60 lbf, step: 10 kn}\n", "", "axes.speed.to", "not a speed"),
+    ("  speed: {from: 40 kn, to: 60 kn}\n", "", "axes.speed", "missing key 'step'"),
     ("  speed: ['40 kn', '60 kn']\n  tire_model: [pneumatic, spring, spring]\n", "mode: zip\n", "axes",
      "equal length"),
     ("  speed: ['60 kn']\n", "colour: red\n", "colour", "unknown key"),

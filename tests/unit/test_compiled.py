@@ -91,22 +91,29 @@ def test_compiled_and_scipy_runs_agree_within_tolerance(tire_model):
         b.peaks["struts"]["main-left"]["max_vertical_N"], rel=1e-5)
 
 
-def test_simplified_profile_is_the_same_surface():
+def test_simplified_profile_is_the_same_surface_within_a_micrometre():
     from taxi_sim.model import simplified
 
     x = np.array([0.0, 1.0, 2.0, 2.0, 3.0, 3.5, 4.0, 6.0, 6.0, 7.0])
     z = np.array([0.0, 0.0, 0.0, 0.1, 0.2, 0.25, 0.3, 0.3, 0.0, 0.0])
-    fine_x = np.union1d(np.linspace(0, 7, 7001), x)
-    fine_z = np.interp(fine_x, x, z)
-    # keep the vertical faces: rebuild with both sides at 2.0 and 6.0
-    fx = np.concatenate([fine_x[fine_x < 2], [2.0, 2.0], fine_x[(fine_x > 2) & (fine_x < 6)], [6.0, 6.0],
-                         fine_x[fine_x > 6]])
-    fz = np.concatenate([fine_z[fine_x < 2], [0.0, 0.1], 0.1 + 0.1 * (fine_x[(fine_x > 2) & (fine_x < 6)] - 2).clip(0, 2),
-                         [0.3, 0.0], fine_z[fine_x > 6]])
+    # the same surface with thousands of vertices, rounded to the nanometre as a CSV would be
+    pieces = [np.linspace(a, b, 1000, endpoint=False) for a, b in ((0, 2), (2, 6), (6, 7))]
+    fx = np.concatenate([pieces[0], [2.0], pieces[1], [6.0], pieces[2], [7.0]])
+    fz = np.concatenate([np.zeros(1000), [0.0], 0.1 + 0.05 * (pieces[1] - 2), [0.3], np.zeros(1000), [0.0]])
+    fz = np.round(fz, 9)
     sx, sz = simplified(fx, fz)
-    np.testing.assert_allclose(sx, [0.0, 2.0, 2.0, 4.0, 6.0, 6.0, 7.0], atol=1e-12)
-    np.testing.assert_allclose(sz, [0.0, 0.0, 0.1, 0.3, 0.3, 0.0, 0.0], atol=1e-12)
-    # a gently curved profile keeps every vertex
+    np.testing.assert_allclose(sx, [0.0, 2.0, 2.0, 6.0, 6.0, 7.0], atol=1e-12)
+    np.testing.assert_allclose(sz, [0.0, 0.0, 0.1, 0.3, 0.0, 0.0], atol=1e-8)
+    # whatever is dropped, the surface moves by no more than the tolerance
+    rng = np.random.default_rng(3)
+    rx = np.cumsum(rng.uniform(0.001, 0.3, 3000))
+    rz = np.cumsum(rng.normal(0, 1e-6, 3000))
+    sx, sz = simplified(rx, rz)
+    assert len(sx) < len(rx)
+    assert np.abs(np.interp(rx, sx, sz) - rz).max() <= 1e-6 + 1e-15
+    # a profile with real roughness keeps nearly all its vertices (only near inflections is it straight)
     cx = np.linspace(0, 10, 1001)
-    cz = 1e-4 * cx ** 2
-    assert len(simplified(cx, cz)[0]) == len(cx)
+    cz = 1e-2 * np.sin(7 * cx)
+    sx, sz = simplified(cx, cz)
+    assert len(sx) > 0.95 * len(cx)
+    assert np.abs(np.interp(cx, sx, sz) - cz).max() <= 1e-6

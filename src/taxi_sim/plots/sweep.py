@@ -2,8 +2,8 @@
 
 Four panels, against forward speed: (a) pilot-station and (b) CG peak
 incremental vertical acceleration (the magnitude of the signed peak) with
-the 0.4 g comfort threshold; (c) main gear and (d) nose gear peak vertical
-load (the most loaded main strut).  One line per profile and tire model:
+the 0.4 g comfort threshold; (c) main gear (the most loaded main strut) and (d) nose gear peak
+vertical load.  One line per profile and tire model:
 colour by profile (and any other swept input), line style by tire model
 (pneumatic solid, spring dashed); the load panels also show the strut's
 static load at trim (dotted), which taxi lift lowers as speed grows.  On every line the **critical speed**, the
@@ -39,7 +39,7 @@ def _inputs(rows) -> list[str]:
     return [c for c in cols if c not in GROUP_SKIP and len({r.get(c) for r in rows}) > 1] or ["runway"]
 
 
-def lines(rows) -> dict:
+def lines(rows, units: str = "us") -> dict:
     """Ok rows grouped into lines: {(group, tire_model): rows sorted by speed}."""
     ok = [r for r in rows if r["status"] == "ok"]
     if not ok:
@@ -47,23 +47,33 @@ def lines(rows) -> dict:
     keys = _inputs(ok)
     out: dict = {}
     for r in ok:
-        group = " ".join(_show(k, r.get(k)) for k in keys)
+        group = ", ".join(_show(k, r.get(k), units) for k in keys)
         out.setdefault((group, r["tire_model"]), []).append(r)
     return {k: sorted(v, key=lambda r: r["speed_mps"]) for k, v in out.items()}
 
 
-def _show(key, value) -> str:
-    if key == "runway":
+#: Display kind of a CSV column's SI unit suffix.
+SUFFIX_KINDS = {"N": "force", "m": "distance", "Pa": "pressure"}
+
+
+def _show(key, value, units) -> str:
+    """'runway-name', or an input as 'gross weight 360,000 lbf' in the display units."""
+    if key == "runway" or not isinstance(value, float):
         return str(value)
-    name = key.rsplit(".", 1)[-1]
-    return f"{name}={value:.6g}" if isinstance(value, float) else f"{name}={value}"
+    name, _, suffix = key.rpartition("_") if key.rpartition("_")[2] in SUFFIX_KINDS else (key, "", "")
+    name = name.split(".", 2)[-1] if name.startswith("aircraft.") else name
+    name = name.replace(".", " ").replace("_", " ")
+    if suffix:
+        label, factor = display(units, SUFFIX_KINDS[suffix])
+        return f"{name} {value * factor:,.6g} {label}"
+    return f"{name} {value:.6g}"
 
 
-def critical_speeds(rows, column="peak_pilot_accel_g") -> list[dict]:
+def critical_speeds(rows, column="peak_pilot_accel_g", units: str = "us") -> list[dict]:
     """Per line: the speed of the largest |peak| of ``column`` and, for an acceleration, the first
     speed at which |peak| reaches 0.4 g (None when it never does), speeds in m/s."""
     table = []
-    for (group, model), rs in lines(rows).items():
+    for (group, model), rs in lines(rows, units).items():
         pts = [(r["speed_mps"], abs(r[column])) for r in rs if r.get(column) is not None]
         if not pts:
             continue
@@ -81,7 +91,7 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
     ls, fs = display(units, "speed")
     lf, ff = display(units, "force")
     ff, lf = (ff / 1000, "1,000 lbf") if units == "us" else (ff, lf)
-    groups = lines(rows)
+    groups = lines(rows, units)
     colors = {g: PROFILE_COLORS[i % len(PROFILE_COLORS)] for i, g in enumerate(dict.fromkeys(g for g, _ in groups))}
     panels = [p for p in PANELS if any(p[0] in r for r in rows)]
     fig, axes = figure(math.ceil(len(panels) / 2), 2, height=2.7, width=7.5)
@@ -96,7 +106,7 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
             ax.plot(x, y, marker="o", markersize=2.6, **style)
             static = col.replace("max_", "static_")
             if kind == "load" and all(r.get(static) is not None for r in rs):
-                ax.plot([r["speed_mps"] * fs for r in rs], [r[static] * scale for r in rs], color=colors[group],
+                ax.plot([r["speed_mps"] * fs for r in rs], [r[static] * scale for r in rs], color="0.45",
                         linestyle=(0, (1, 1.5)), linewidth=0.9, alpha=0.7)
             k = max(range(len(y)), key=y.__getitem__)
             ax.plot(x[k], y[k], marker="D", markersize=6.5, color=colors[group],
@@ -114,14 +124,17 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
         ax.set_xlabel(f"forward speed [{ls}]")
     for ax in list(axes.flat)[len(panels):]:
         ax.set_visible(False)
-    handles = [mlines.Line2D([], [], color=c, linewidth=2.2, label=g) for g, c in colors.items()]
-    handles += [mlines.Line2D([], [], color="0.2", linestyle=MODEL_STYLES.get(m, ":"), linewidth=1.4,
-                              label=MODEL_LABELS.get(m, m)) for m in dict.fromkeys(m for _, m in groups)]
-    handles.append(mlines.Line2D([], [], color="0.2", marker="D", linestyle="none", markersize=6,
+    left = [mlines.Line2D([], [], color=c, linewidth=2.2, label=g) for g, c in colors.items()]
+    right = [mlines.Line2D([], [], color="0.2", linestyle=MODEL_STYLES.get(m, ":"), linewidth=1.4,
+                           label=MODEL_LABELS.get(m, m)) for m in dict.fromkeys(m for _, m in groups)]
+    right.append(mlines.Line2D([], [], color="0.2", marker="D", linestyle="none", markersize=6,
                                  label="critical speed: largest peak on the line (open: spring)"))
     if any(r.get("main_gear.static_vertical_N") is not None for r in rows):
-        handles.append(mlines.Line2D([], [], color="0.2", linestyle=(0, (1, 1.5)), linewidth=0.9,
-                                     label="static (trim) load, less taxi lift"))
+        right.append(mlines.Line2D([], [], color="0.45", linestyle=(0, (1, 1.5)), linewidth=0.9,
+                                   label="static (trim) load, largest strut; taxi lift lowers it"))
+    blank = mlines.Line2D([], [], linestyle="none", label=" ")
+    n = max(len(left), len(right))  # profiles in the first legend column, the rest in the second
+    handles = left + [blank] * (n - len(left)) + right + [blank] * (n - len(right))
     fig.legend(handles=handles, loc="outside lower center", ncol=2, fontsize=8, frameon=False)
     failed = sum(r["status"] != "ok" for r in rows)
     head = title or "Peak responses against forward speed"
@@ -135,9 +148,10 @@ def critical_table(rows, units: str = "us") -> str:
     ls, fs = display(units, "speed")
     lf, ff = display(units, "force")
     cols = [(c, n) for c, n, _ in PANELS if any(c in r for r in rows)]
-    tables = {c: {(t["group"], t["tire_model"]): t for t in critical_speeds(rows, c)} for c, _ in cols}
-    keys = list(lines(rows))
-    head = ["profile", "tire model"]
+    tables = {c: {(t["group"], t["tire_model"]): t for t in critical_speeds(rows, c, units)} for c, _ in cols}
+    keys = list(lines(rows, units))
+    ok = [r for r in rows if r["status"] == "ok"]
+    head = ["profile" if not ok or _inputs(ok) == ["runway"] else "inputs", "tire model"]
     for c, n in cols:
         short = n.split(" (")[0].lower()
         head += [f"{short}: critical speed [{ls}]", "peak [g]" if c.endswith("_g") else f"peak [{lf}]"]
@@ -151,10 +165,10 @@ def critical_table(rows, units: str = "us") -> str:
             if t is None:
                 cells += [""] * (3 if c.endswith("_g") else 2)
                 continue
-            cells.append(f"{t['critical_speed_mps'] * fs:.0f}")
+            cells.append(f"{t['critical_speed_mps'] * fs:.4g}")
             cells.append(f"{t['peak']:.3f}" if c.endswith("_g") else f"{t['peak'] * ff:,.0f}")
             if c.endswith("_g"):
                 first = t["first_over_threshold_mps"]
-                cells.append("-" if first is None else f"{first * fs:.0f}")
+                cells.append("-" if first is None else f"{first * fs:.4g}")
         out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out)
