@@ -116,16 +116,9 @@ def test_bad_scenario_input_exits_2_with_one_line(tmp_path, capsys, change, key)
     assert not (tmp_path / "x.mcap").exists()
 
 
-def test_failed_run_exits_1_and_the_file_says_why(tmp_path, capsys):
-    text = (DATA / "tricycle.yaml").read_text().replace("    stroke: 16 in\n",
-                                                      "    stroke: 16 in\n    stop_stiffness: 2.0e5 N/m\n", 1)
-    (tmp_path / "soft.yaml").write_text(text)
-    (tmp_path / "tire-c130.yaml").write_text((DATA / "tire-c130.yaml").read_text())
-    sc = (DATA / "scenario-bump.yaml").read_text().replace("tricycle.yaml", str(tmp_path / "soft.yaml")).replace(
-        "../../runways/bump-6x3in.yaml", str(DATA / "bump-10ft-8in.yaml")).replace("speed: 60 kn", "speed: 20 m/s")
-    (tmp_path / "s.yaml").write_text(sc)
+def test_failed_run_exits_1_and_the_file_says_why(tmp_path, capsys, soft_stop_scenario):
     out = tmp_path / "fail.mcap"
-    code = main(["run", str(tmp_path / "s.yaml"), "--output", str(out)])
+    code = main(["run", str(soft_stop_scenario), "--output", str(out)])
     captured = capsys.readouterr()
     assert code == 1
     assert "bottomed through its stop" in captured.err

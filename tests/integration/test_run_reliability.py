@@ -76,30 +76,18 @@ def test_sigkill_leaves_completed_chunks_that_the_reader_recovers(tmp_path):
     assert "aircraft/tricycle.yaml" in run.attachments and "trim" in run.metadata
 
 
-def soft_scenario(tmp_path):
-    text = (DATA / "tricycle.yaml").read_text().replace("    stroke: 16 in\n",
-                                                      "    stroke: 16 in\n    stop_stiffness: 2.0e5 N/m\n", 1)
-    (tmp_path / "soft.yaml").write_text(text)
-    (tmp_path / "tire-c130.yaml").write_text((DATA / "tire-c130.yaml").read_text())
-    sc = (DATA / "scenario-bump.yaml").read_text().replace("tricycle.yaml", str(tmp_path / "soft.yaml")).replace(
-        "../../runways/bump-6x3in.yaml", str(DATA / "bump-10ft-8in.yaml")).replace("speed: 60 kn", "speed: 20 m/s")
-    path = tmp_path / "fails.yaml"
-    path.write_text(sc)
-    return path
-
-
-def test_a_failed_run_does_not_replace_a_good_file(tmp_path, capsys):
+def test_a_failed_run_does_not_replace_a_good_file(tmp_path, capsys, soft_stop_scenario):
     out = tmp_path / "run.mcap"
     assert main(["run", str(DATA / "scenario-flat.yaml"), "--output", str(out), "--quiet"]) == 0
     good = out.read_bytes()
-    assert main(["run", str(soft_scenario(tmp_path)), "--output", str(out), "--quiet"]) == 1
+    assert main(["run", str(soft_stop_scenario), "--output", str(out), "--quiet"]) == 1
     err = capsys.readouterr().err
     assert out.read_bytes() == good
     failed = tmp_path / "run.failed.mcap"
     assert str(failed) in err and "kept" in err
     assert read_mcap(failed).status == "failed"
     # with --force the failed run replaces it
-    assert main(["run", str(soft_scenario(tmp_path)), "--output", str(out), "--quiet", "--force"]) == 1
+    assert main(["run", str(soft_stop_scenario), "--output", str(out), "--quiet", "--force"]) == 1
     assert read_mcap(out).status == "failed"
 
 

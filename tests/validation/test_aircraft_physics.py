@@ -192,14 +192,9 @@ def test_wheel_hop_and_strut_bottoming_are_handled():
     assert any(e["event"] == "wheel hop" for e in r.peaks["events"])
 
 
-def test_strut_through_its_stop_stops_the_run_with_a_reason(tmp_path):
+def test_strut_through_its_stop_stops_the_run_with_a_reason(soft_stop_scenario):
     """A soft bottoming stop lets the nose strut through: the run stops, saying where and when."""
-    text = (DATA / "tricycle.yaml").read_text().replace(
-        "    stroke: 16 in\n", "    stroke: 16 in\n    stop_stiffness: 2.0e5 N/m\n", 1)
-    (tmp_path / "soft.yaml").write_text(text)
-    (tmp_path / "tire-c130.yaml").write_text((DATA / "tire-c130.yaml").read_text())
-    sc = TRICYCLE_BUMP.with_(aircraft=tmp_path / "soft.yaml", runway=DATA / "bump-10ft-8in.yaml", speed=20.0,
-                             duration=1.2, output_rate=500.0)
+    sc = load_scenario(soft_stop_scenario).with_(duration=1.2, output_rate=500.0)
     r = simulate(sc)
     assert r.status == "failed"
     assert "strut nose" in r.reason and "bottomed through its stop" in r.reason
