@@ -32,6 +32,21 @@ def _quantity(text, kind, option):
     return to_si(text, kind, key=option)
 
 
+def _slow_start_notice(stream, after: float = 1.5):
+    """Say what is happening if the run has not started after ``after`` seconds (compiling, once)."""
+    import threading
+
+    def say():
+        stream.write("  compiling the simulation code with numba: the first run after installing takes about "
+                     "10 s, later runs start at once\n")
+        stream.flush()
+
+    timer = threading.Timer(after, say)
+    timer.daemon = True
+    timer.start()
+    return timer
+
+
 def _progress_printer(stream):
     """A progress line on a terminal, at most five updates a second."""
     if not stream.isatty():
@@ -74,18 +89,30 @@ def cmd_run(args) -> int:
     model = build_model(scenario)
     sink = McapSink(out, force=args.force)
     progress = None if args.quiet else _progress_printer(sys.stderr)
-    with _signals_as_interrupts():
-        try:
-            result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
-        except SimulationError as exc:  # trim failed: the file still says why
-            sink.abort("failed", str(exc))
-            print(f"taxi-sim: run failed: {exc} (see {sink.final_path})", file=sys.stderr)
-            return 1
-        except KeyboardInterrupt as exc:
-            sink.abort("interrupted", getattr(exc, "reason", "interrupted"))
-            print(f"\ntaxi-sim: {getattr(exc, 'reason', 'interrupted')}; {sink.final_path} holds the run up to "
-                  "then", file=sys.stderr)
-            return 130 if getattr(exc, "signum", signal.SIGINT) == signal.SIGINT else 128 + exc.signum
+    notice = None if args.quiet else _slow_start_notice(sys.stderr)
+    if notice is not None:
+        first = progress
+
+        def progress(t, duration):  # noqa: F811 - the first progress call ends the notice
+            notice.cancel()
+            if first is not None:
+                first(t, duration)
+    try:
+        with _signals_as_interrupts():
+            try:
+                result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
+            except SimulationError as exc:  # trim failed: the file still says why
+                sink.abort("failed", str(exc))
+                print(f"taxi-sim: run failed: {exc} (see {sink.final_path})", file=sys.stderr)
+                return 1
+            except KeyboardInterrupt as exc:
+                sink.abort("interrupted", getattr(exc, "reason", "interrupted"))
+                print(f"\ntaxi-sim: {getattr(exc, 'reason', 'interrupted')}; {sink.final_path} holds the run up to "
+                      "then", file=sys.stderr)
+                return 130 if getattr(exc, "signum", signal.SIGINT) == signal.SIGINT else 128 + exc.signum
+    finally:
+        if notice is not None:
+            notice.cancel()
     final = sink.final_path or out
     if not args.quiet:
         print(run_summary(result, final, units=args.units))

@@ -19,10 +19,10 @@ def add_sweep_commands(sub) -> None:
                     "failed (the others still ran), 2 for a bad sweep file or option.",
         epilog="example: taxi-sim sweep scenarios/sweeps/benchmark-speeds.yaml --out out/sweep-benchmark")
     s.add_argument("sweep", help="sweep file (scenarios/sweeps/*.yaml)")
-    s.add_argument("--workers", "-j", help="local worker processes (default: the CPU count; 1 runs in this process)")
-    s.add_argument("--scheduler", help="address of a Dask scheduler (tcp://host:8786) to run the cases on; needs "
+    s.add_argument("--workers", "-j", metavar="N", help="local worker processes (default: the CPU count; 1 runs in this process)")
+    s.add_argument("--scheduler", metavar="ADDRESS", help="address of a Dask scheduler (tcp://host:8786) to run the cases on; needs "
                                        "taxi-sim[dask], and the workers must see the input files")
-    s.add_argument("--out", "-o", help="output folder (default: out/sweep-<sweep file name>)")
+    s.add_argument("--out", "-o", metavar="DIR", help="output folder (default: out/sweep-<sweep file name>)")
     s.add_argument("--keep-mcap", action="store_true", help="keep each case's time history in OUT/mcap/<id>.mcap")
     s.add_argument("--quiet", "-q", action="store_true", help="no progress lines")
     s.set_defaults(func=cmd_sweep)

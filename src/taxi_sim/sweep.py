@@ -679,7 +679,7 @@ class _local_runner:
 
         pool = ProcessPoolExecutor(min(self.workers, len(cases)), mp_context=multiprocessing.get_context("spawn"))
         try:
-            futures = {pool.submit(run_case, c, mcap_dir): c for c in cases}
+            futures = {pool.submit(run_case, c, mcap_dir): c for c in _longest_first(cases)}
             for f in as_completed(futures):
                 yield futures[f], _outcome(f, futures[f])
         finally:
@@ -707,11 +707,16 @@ class _dask_runner:
         from dask.distributed import as_completed
 
         try:
-            futures = {self.client.submit(run_case, c, mcap_dir, pure=False): c for c in cases}
+            futures = {self.client.submit(run_case, c, mcap_dir, pure=False): c for c in _longest_first(cases)}
             for f in as_completed(futures):
                 yield futures[f], _outcome(f, futures[f])
         finally:
             self.client.close()
+
+
+def _longest_first(cases):
+    """The longest runs first, so that no long case is left running alone at the end."""
+    return sorted(cases, key=lambda c: -c.scenario.duration * c.scenario.output_rate)
 
 
 def _outcome(future, case) -> dict:
