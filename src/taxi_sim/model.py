@@ -197,7 +197,7 @@ class AircraftModel:
     def nose_x(self, t):
         return self.start_x + self.speed * t
 
-    def evaluate(self, t, pos, vel, details: bool = False):
+    def evaluate(self, t, pos, vel, details: bool = False, count: bool = True):
         """Forces and accelerations for a batch of states.
 
         Parameters
@@ -206,6 +206,8 @@ class AircraftModel:
         pos, vel : ndarray, shape (B, n)
         details : bool
             Return every part (outputs) as well as the accelerations.
+        count : bool
+            Count the tire-model calls (False for outputs and trim, which are not state evaluations).
 
         Returns
         -------
@@ -226,7 +228,8 @@ class AircraftModel:
         xw = (self.start_x + self.speed * t)[:, None] + self.wheel_offset_x
         zw = zu[:, self.wheel_strut]
         loads = self._tire_loads(xw, zw)
-        self.counters.tire_calls += B * self.n_wheels
+        if count:
+            self.counters.tire_calls += B * self.n_wheels
         fv = loads.vertical.reshape(B, self.n_wheels)
         fu = loads.drag.reshape(B, self.n_wheels)
         fv_strut = fv @ self.wheel_to_strut
@@ -268,13 +271,13 @@ class AircraftModel:
                 out[k][:, idx] = np.asarray(a).reshape(B, len(idx))
         return type(part)(*(a.ravel() for a in out))
 
-    _batch_cache: dict
-
     def _batch_tires(self, tires, B):
-        cache = self.__dict__.setdefault("_batch_cache", {})
+        """The tire set repeated B times, for a batch of B states (kept for the last batch size)."""
         key = (id(tires), B)
+        cache = self.__dict__.setdefault("_batch_cache", {})
         if key not in cache:
-            cache.clear() if len(cache) > 8 else None
+            if len(cache) > 8:
+                cache.clear()
             cache[key] = type(tires)(tires.tires * B)
         return cache[key]
 

@@ -70,9 +70,8 @@ def batch(model, trim_position, t, Y):
     dict
         Topic -> field -> ndarray (B,).
     """
-    acc, p = model.evaluate(t, Y[:, :model.n], Y[:, model.n:], details=True)
+    acc, p = model.evaluate(t, Y[:, :model.n], Y[:, model.n:], details=True, count=False)
     model.counters.output_evaluations += len(t)
-    model.counters.tire_calls -= len(t) * model.n_wheels  # outputs are not state evaluations
     return assemble(model, trim_position, t, Y, p)
 
 

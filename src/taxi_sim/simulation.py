@@ -17,7 +17,7 @@ from . import __version__
 from .aircraft import Aircraft, load_aircraft
 from .errors import InputError, SimulationError
 from .model import AircraftModel
-from .outputs import assemble, batch, topic_fields
+from .outputs import _ident, assemble, batch, topic_fields
 from .runway import Runway, load_runway
 from .scenario import Scenario
 from .trim import Trim, trim
@@ -80,8 +80,6 @@ class Peaks:
         self.events = []
 
     def update(self, t, out):
-        from .outputs import _ident
-
         for s in self.station:
             a = out["/stations"][f"{_ident(s)}_accel_g"]
             k = int(np.argmax(np.abs(a)))

@@ -81,12 +81,10 @@ def trim(model, t: float = 0.0) -> Trim:
     tt = np.array([t])
 
     def residual(p):
-        return model.evaluate(tt, p[None, :], zero)[0] / scale
+        return model.evaluate(tt, p[None, :], zero, count=False)[0] / scale
 
-    counters = (model.counters.rhs_evaluations, model.counters.tire_calls)
     sol = root(residual, guess, method="hybr", options={"xtol": 1e-13, "maxfev": 2000})
-    model.counters.rhs_evaluations, model.counters.tire_calls = counters  # trim is not the run
-    acc, parts = model.evaluate(tt, sol.x[None, :], zero, details=True)
+    acc, parts = model.evaluate(tt, sol.x[None, :], zero, details=True, count=False)
     res = float(np.abs(acc).max())
     if not np.all(np.isfinite(sol.x)) or res > 1e-6:
         raise SimulationError(f"no static equilibrium found at the start position (largest residual "

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .closed_forms import flat_half_chord, volume_constant
+from .closed_forms import volume_constant
 from . import kernels
 from .loads import TireLoads, loads_from_rows
 from .params import TireParameters
@@ -77,12 +77,11 @@ class PneumaticTire:
         rb = R0 - Bt
         # Calibrate with unit W_t and C_b: loads are linear in them.
         unit = _Coefficients.build([params], [cv], [1.0], [1.0])
-        at_bt = _flat(unit, np.array([Bt]))
-        wt = params.bottoming_load / (at_bt.pressure_effective[0] * at_bt.footprint_area[0])
+        at_bt, p_bt = _flat(unit, np.array([Bt]))
+        wt = params.bottoming_load / (p_bt[0] * at_bt.footprint_area[0])
         unit = _Coefficients.build([params], [cv], [wt], [1.0])
-        at_bb = _flat(unit, np.array([params.bottomed_deflection]))
-        pneumatic_part = at_bb.pressure_effective[0] * at_bb.footprint_area[0]
-        cb = (params.bottomed_load - pneumatic_part) / at_bb.bottoming_vertical[0]
+        at_bb, p_bb = _flat(unit, np.array([params.bottomed_deflection]))
+        cb = (params.bottomed_load - p_bb[0] * at_bb.footprint_area[0]) / at_bb.bottoming_vertical[0]
         self.constants = PneumaticConstants(cv, float(wt), float(rb), float(cb))
 
     @property
@@ -173,9 +172,10 @@ class PneumaticTireSet:
         """
         xs = np.ascontiguousarray(axle_x, dtype=float)
         zs = np.ascontiguousarray(axle_z, dtype=float)
+        if len(xs) != len(self.coefficients.R0):
+            raise ValueError(f"{len(xs)} axle positions for {len(self.coefficients.R0)} tires")
         if kernels.ENABLED and self.jit:
-            c = self.coefficients if len(xs) == len(self.coefficients.R0) else \
-                self.coefficients.take(np.zeros(len(xs), dtype=int))
+            c = self.coefficients
             out = np.empty((kernels.N_ROWS, len(xs)))
             kernels.pneumatic_kernel(profile_x, profile_z, xs, zs, c.R0, c.rb, c.area_scale, c.volume_scale,
                                      c.force_scale, c.p_abs0, c.p_amb, c.p_carcass, MAX_LOST_VOLUME_FRACTION,
@@ -184,33 +184,23 @@ class PneumaticTireSet:
         return pneumatic_kernel(self.coefficients, profile_x, profile_z, xs, zs)
 
     def flat(self, deflection) -> TireLoads:
-        """Flat-surface loads at ``deflection`` (one per wheel, or one value for a single tire)."""
+        """Flat-surface loads at ``deflection``: one value per wheel, or any number for a set of one tire."""
         coeffs = self.coefficients
         if len(deflection) != len(coeffs.R0):
+            if len(coeffs.R0) != 1:
+                raise ValueError(f"{len(deflection)} deflections for {len(coeffs.R0)} tires")
             coeffs = coeffs.take(np.zeros(len(deflection), dtype=int))
-        return _flat_full(coeffs, deflection)
+        return _flat(coeffs, deflection)[0]
 
+
+
+_FLAT_X = np.array([-1.0e4, 1.0e4])
+_FLAT_Z = np.zeros(2)
 
 
 def _flat(coeffs, deflection):
-    """Flat-surface footprint area, effective pressure and bottoming load (calibration)."""
-    loads, p_eff = _evaluate(coeffs, np.array([-1.0e4, 1.0e4]), np.zeros(2),
-                             np.zeros(len(deflection)), coeffs.R0 - deflection)
-    return _Calib(loads.footprint_area, p_eff, loads.bottoming_vertical)
-
-
-class _Calib(tuple):
-    def __new__(cls, footprint_area, pressure_effective, bottoming_vertical):
-        self = super().__new__(cls, (footprint_area, pressure_effective, bottoming_vertical))
-        self.footprint_area = footprint_area
-        self.pressure_effective = pressure_effective
-        self.bottoming_vertical = bottoming_vertical
-        return self
-
-
-def _flat_full(coeffs, deflection):
-    return _evaluate(coeffs, np.array([-1.0e4, 1.0e4]), np.zeros(2),
-                     np.zeros(len(deflection)), coeffs.R0 - deflection)[0]
+    """Flat-surface loads, and the effective pressure P_p + P_c, at ``deflection`` (one per row of coeffs)."""
+    return _evaluate(coeffs, _FLAT_X, _FLAT_Z, np.zeros(len(deflection)), coeffs.R0 - deflection)
 
 
 def pneumatic_kernel(coeffs, px, pz, xs, zs) -> TireLoads:
@@ -308,8 +298,3 @@ def _evaluate(c, px, pz, xs, zs):
     loads = TireLoads(vertical, drag, pressure, footprint_area, drag_area, lost, fbv, fbu,
                       deflection, in_contact, above)
     return loads, p_eff
-
-
-def flat_half_length(R0, deflection):
-    """Half the footprint length on a flat surface [m] (Eq. 20)."""
-    return flat_half_chord(R0, deflection)

@@ -130,10 +130,13 @@ class SpringTireSet:
         return len(self.tires)
 
     def curve(self, deflection):
-        """Table look-up: load of each wheel at its deflection."""
-        d = self.nodes_d if len(deflection) == len(self.tires) else np.repeat(self.nodes_d[:1], len(deflection), 0)
-        f = self.nodes_f if d is self.nodes_d else np.repeat(self.nodes_f[:1], len(deflection), 0)
-        s = self.slopes if d is self.nodes_d else np.repeat(self.slopes[:1], len(deflection), 0)
+        """Table look-up: load of each wheel at its deflection (any number of them for a set of one tire)."""
+        if len(deflection) == len(self.tires):
+            d, f, s = self.nodes_d, self.nodes_f, self.slopes
+        elif len(self.tires) == 1:
+            d, f, s = (np.repeat(a[:1], len(deflection), 0) for a in (self.nodes_d, self.nodes_f, self.slopes))
+        else:
+            raise ValueError(f"{len(deflection)} deflections for {len(self.tires)} tires")
         rows = np.arange(len(deflection))
         seg = np.clip((deflection[:, None] >= d[:, 1:-1]).sum(axis=1), 0, s.shape[1] - 1)
         load = f[rows, seg] + s[rows, seg] * (deflection - d[rows, seg])
@@ -143,7 +146,9 @@ class SpringTireSet:
         """Loads of every wheel: deflection at the point under the axle, drag = load x slope."""
         xs = np.ascontiguousarray(axle_x, dtype=float)
         zs = np.ascontiguousarray(axle_z, dtype=float)
-        if kernels.ENABLED and self.jit and len(xs) == len(self.tires):
+        if len(xs) != len(self.tires):
+            raise ValueError(f"{len(xs)} axle positions for {len(self.tires)} tires")
+        if kernels.ENABLED and self.jit:
             out = np.empty((kernels.N_ROWS, len(xs)))
             kernels.spring_kernel(profile_x, profile_z, xs, zs, self.outside_radius, self.nodes_d, self.nodes_f,
                                   self.slopes, out)
