@@ -296,8 +296,8 @@ def cmd_check(args) -> int:
     for f in args.files:
         try:
             kind = _guess_kind(f, load_yaml)
-            _load_kind(kind, f)
-            print(f"{f}: ok ({kind})")
+            cases = _load_kind(kind, f)
+            print(f"{f}: ok ({kind}{f', {cases} cases' if kind == 'sweep' else ''})")
         except InputError as exc:
             print(f"taxi-sim: error: {exc}", file=sys.stderr)
             bad += 1
@@ -307,6 +307,8 @@ def cmd_check(args) -> int:
 def _guess_kind(path, load_yaml):
     sec = load_yaml(path)
     keys = set(sec.keys())
+    if "base" in keys and "axes" in keys:
+        return "sweep"
     if {"aircraft", "runway"} & keys and "speed" in keys:
         return "scenario"
     if "struts" in keys or "wheels" in keys:
@@ -315,11 +317,16 @@ def _guess_kind(path, load_yaml):
         return "tire"
     if keys & {"points", "features", "csv", "left", "right", "length_unit"}:
         return "runway"
-    raise InputError("cannot tell what kind of file this is (scenario, aircraft, tire or runway): it has none "
+    raise InputError("cannot tell what kind of file this is (sweep, scenario, aircraft, tire or runway): it has none "
                      "of their keys", file=str(path))
 
 
 def _load_kind(kind, path):
+    if kind == "sweep":
+        from .sweep import load_sweep
+
+        sweep = load_sweep(path)
+        return len(sweep.cases)
     if kind == "scenario":
         from .scenario import load_scenario
         from .simulation import build_model

@@ -32,12 +32,11 @@ from functools import lru_cache
 from pathlib import Path
 
 from . import __version__
+from .aircraft import G0
 from .errors import InputError
 from .scenario import TIRE_MODELS, load_scenario
 from .units import to_si
 from .yamlio import Section, item_line, load_yaml
-
-G0 = 9.80665
 
 #: Aircraft values a sweep may override, by key path below ``aircraft.``, and their kind.
 MASS_KEYS = {"gross_weight": "force", "mass": "mass", "cg.x": "length", "cg.y": "length",
@@ -422,7 +421,10 @@ def _make_case(index, axes, combo, base, aircraft, context) -> Case:
         else:
             overrides.append((axis.key, value))
     scenario = base.with_(**changes)
-    ac = apply_overrides(aircraft, overrides)
+    try:
+        ac = apply_overrides(aircraft, overrides)
+    except InputError as exc:  # say where in the sweep file
+        raise InputError(exc.reason, file=sec.file, key=f"axes.{exc.key}") from None
     if scenario.runway not in runways:
         rw = load_runway(scenario.runway)
         runways[scenario.runway] = rw, _files_digest([rw.source] + [Path(p).read_text(encoding="utf-8")

@@ -166,6 +166,20 @@ def test_ids_do_not_depend_on_the_working_folder_or_the_file_name(tmp_path, monk
     assert ids[0].startswith("0m_") and ids[1].startswith("0.5m_") and ids[0] != ids[1]
 
 
+def test_the_benchmark_sweep_file():
+    sweep = load_sweep(ROOT / "scenarios" / "sweeps" / "benchmark-speeds.yaml")
+    assert len(sweep.cases) == 66 and len({c.id for c in sweep.cases}) == 66
+    assert sweep.cases[0].id.startswith("ramp-4ft-3in_20kn_pneumatic_")
+    kn = 0.514444444444
+    for c in sweep.cases:
+        sc = c.scenario
+        assert sc.start_x == 90.0 and 20 * kn - 1e-9 < sc.speed < 120 * kn + 1e-9
+        end = {"ramp-4ft-3in": 101.2192, "spalls-pair-2ft-2.5in": 106.7056, "spalls-six-2ft-2in": 123.4696}
+        main_clear = sc.start_x + sc.speed * (sc.duration - 1.0) - 22.4028  # rear main gear 73.5 ft aft of the nose
+        assert end[sc.runway.stem] < main_clear < end[sc.runway.stem] + 1.0  # + the tire radius
+        assert sc.start_x + sc.speed * sc.duration < 250  # the nose gear stays on the 500-m profile
+
+
 def test_aircraft_overrides_by_key_path(tmp_path):
     from taxi_sim.aircraft import load_aircraft
 
@@ -193,6 +207,7 @@ BAD = [
     ("  speed: ['40 kn', '60 kn']\n  tire_model: [pneumatic, spring, spring]\n", "mode: zip\n", "axes",
      "equal length"),
     ("  speed: ['60 kn']\n", "colour: red\n", "colour", "unknown key"),
+    ("  aircraft.struts.nose.stroke: ['30 in']\n", "", "axes.aircraft.struts.nose.stroke", "air volume"),
 ]
 
 
