@@ -21,6 +21,10 @@ from .yamlio import load_yaml
 G0 = 9.80665  # standard gravity [m/s^2]
 STANDARD_ATMOSPHERE = 101325.0  # [Pa]
 
+#: Accepted range of a strut's polytropic exponent: isothermal (1.0) to the adiabatic exponent of a
+#: monatomic gas (5/3); nitrogen or air in an oleo lie between 1.0 and 1.4.
+POLYTROPIC_RANGE = (1.0, 5.0 / 3.0)
+
 
 @dataclass(frozen=True)
 class Oleo:
@@ -131,6 +135,26 @@ class Aircraft:
         """Distinct tire files: path -> TireParameters."""
         return {w.tire.path or w.tire.name: w.tire for w in self.wheels}
 
+    @property
+    def sprung_mass(self) -> float:
+        """The gross mass less the struts' unsprung masses [kg]: what the oleos carry."""
+        return self.mass - sum(s.unsprung_mass for s in self.struts)
+
+
+def parked_strut_loads(aircraft: Aircraft) -> np.ndarray:
+    """Oleo loads [N] of the parked aircraft (no lift), one per strut.
+
+    The airframe on more than three struts is statically indeterminate; these
+    are the loads of a rigid airframe on equal-stiffness struts (linear in
+    strut x and y), which balance the sprung weight, pitch and roll: the
+    least-norm solution, as :meth:`taxi_sim.model.AircraftModel.static_strut_loads`.
+    """
+    dx = np.array([s.x - aircraft.cg_x for s in aircraft.struts])
+    dy = np.array([s.y - aircraft.cg_y for s in aircraft.struts])
+    A = np.vstack([np.ones(len(dx)), dx, dy])
+    rhs = np.array([aircraft.sprung_mass * G0, 0.0, 0.0])
+    return A.T @ np.linalg.lstsq(A @ A.T, rhs, rcond=None)[0]
+
 
 _TOP = ("name", "description", "mass", "stations", "aero", "struts", "wheels", "modes")
 _MASS = ("gross_weight", "mass", "cg", "cg_height", "pitch_inertia", "roll_inertia")
@@ -140,6 +164,19 @@ _STRUT = ("x", "y", "unsprung_weight", "unsprung_mass", "stroke", "piston_area",
           "description")
 _AERO = ("air_density", "wing_area", "mean_chord", "lift_coefficient", "pitching_moment_coefficient",
          "pitch_damping_coefficient")
+
+
+def _polytropic_exponent(s) -> float:
+    n = s.number("polytropic_exponent", 1.3)
+    lo, hi = POLYTROPIC_RANGE
+    if not lo <= n <= hi:
+        raise s.error("polytropic_exponent", f"{n!r} is outside {lo:.1f} to {hi:.2f}; expected a bare number from "
+                                             "1.0 (isothermal) to 1.4 (adiabatic nitrogen or air), at most 5/3")
+    return n
+
+
+def _lbf(newtons: float) -> str:
+    return f"{newtons:,.0f} N ({newtons / 4.4482216152605:,.0f} lbf)"
 
 
 def _xy(sec, key):
@@ -192,7 +229,9 @@ def load_aircraft(path) -> Aircraft:
         )
 
     struts = []
+    strut_sections = {}
     for name, s in sec.named_sections("struts"):
+        strut_sections[name] = s
         s.check_keys(_STRUT, ("x", "stroke", "piston_area", "air_volume_extended", "air_pressure_extended"))
         if ("unsprung_weight" in s) == ("unsprung_mass" in s):
             raise s.error(None, "give exactly one of 'unsprung_weight' (a force) or 'unsprung_mass'")
@@ -207,7 +246,7 @@ def load_aircraft(path) -> Aircraft:
             piston_area=s.quantity("piston_area", "area", positive=True),
             air_volume_extended=s.quantity("air_volume_extended", "volume", positive=True),
             air_pressure_extended=s.quantity("air_pressure_extended", "pressure", positive=True),
-            polytropic_exponent=s.number("polytropic_exponent", 1.3, positive=True),
+            polytropic_exponent=_polytropic_exponent(s),
             hydraulic_area=hydraulic,
             orifice_area=orifice if orifice is not None else 1.0,
             rebound_orifice_area=s.quantity("rebound_orifice_area", "area", None, positive=True)
@@ -231,7 +270,9 @@ def load_aircraft(path) -> Aircraft:
 
     tire_cache = {}
     wheels = []
+    wheel_sections = {}
     for name, w in sec.named_sections("wheels"):
+        wheel_sections[name] = w
         w.check_keys(("strut", "y_offset", "tire", "description"), ("strut", "tire"))
         strut = w.string("strut")
         if strut not in names:
@@ -242,7 +283,11 @@ def load_aircraft(path) -> Aircraft:
         key = str(tire_path.resolve())
         if key not in tire_cache:
             if not tire_path.exists():
-                raise w.error("tire", f"tire file {str(tire_path)!r} does not exist")
+                raise w.error("tire", f"tire file {str(tire_path)!r} does not exist; expected a path to a tire "
+                                      "file, relative to the aircraft file's folder")
+            if tire_path.is_dir():
+                raise w.error("tire", f"{str(tire_path)!r} is a folder; expected a tire file (YAML), relative to "
+                                      "the aircraft file's folder")
             tire_cache[key] = load_tire(tire_path)
         wheels.append(Wheel(name, strut, w.quantity("y_offset", "length", 0.0), tire_cache[key]))
     if not wheels:
@@ -275,14 +320,62 @@ def load_aircraft(path) -> Aircraft:
                         hint = f"; did you mean {close[0]!r}?" if close else ""
                         raise sub.error(key, f"no station named {key!r}{hint}")
                     station_shape[key] = sub.quantity(key, "dimensionless")
-            modes.append(Mode(name, md.quantity("frequency", "frequency", positive=True),
-                              md.quantity("damping_ratio", "dimensionless", 0.02, nonnegative=True),
+            zeta = md.quantity("damping_ratio", "dimensionless", 0.02, nonnegative=True)
+            if not zeta < 1:
+                raise md.error("damping_ratio", f"{md.data['damping_ratio']!r} is not below 1: an elastic mode is "
+                                                "an underdamped oscillation; expected a fraction of critical damping "
+                                                "from 0 to below 1, such as 0.02 or '2 %'")
+            modes.append(Mode(name, md.quantity("frequency", "frequency", positive=True), zeta,
                               md.quantity("generalized_mass", "mass", positive=True), strut_shape, station_shape))
 
-    return Aircraft(
+    aircraft = Aircraft(
         name=sec.string("name", Path(path).stem), mass=mass, cg_x=cg_x, cg_y=cg_y, cg_height=cg_height,
         pitch_inertia=iyy, roll_inertia=ixx, stations=stations, aero=aero, struts=tuple(struts),
         wheels=tuple(wheels), modes=tuple(modes), description=sec.string("description", ""),
         source=Path(path).read_text(encoding="utf-8"), path=str(path))
+    _check_parked(aircraft, m, strut_sections, wheel_sections)
+    return aircraft
+
+
+def _check_parked(ac: Aircraft, mass_sec, strut_sections, wheel_sections) -> None:
+    """The parked aircraft must stand on its gear: every oleo loaded between its stops, no tire beyond bottomed.
+
+    The same conditions as :meth:`taxi_sim.model.AircraftModel.rig`, checked here so that the
+    messages carry the YAML line and ``taxi-sim check`` finds them in an aircraft file alone.
+    """
+    weight_key = "gross_weight" if "gross_weight" in mass_sec else "mass"
+    unsprung = sum(s.unsprung_mass for s in ac.struts)
+    if not ac.sprung_mass > 0:
+        raise mass_sec.error(weight_key, f"the gross weight {_lbf(ac.weight)} does not exceed the struts' unsprung "
+                                         f"weights, {_lbf(unsprung * G0)} together; the gross weight is the whole "
+                                         "aircraft's, unsprung weights included")
+    f0 = parked_strut_loads(ac)
+    k = int(np.argmin(f0))
+    if not f0[k] > 0:
+        raise mass_sec.error("cg", f"strut {ac.struts[k].name!r} would carry no load parked ({f0[k]:,.0f} N): the CG "
+                                   "is outside the gear footprint (or too near its edge); expected a CG x, y "
+                                   "between the struts' positions")
+    for st, load in zip(ac.struts, f0):
+        sub = strut_sections[st.name]
+        preload = float(st.oleo.air_force(0.0))
+        if not load > preload:
+            raise sub.error("air_pressure_extended",
+                            f"the parked oleo load {_lbf(load)} does not exceed the top-out preload {_lbf(preload)} "
+                            "(piston_area x air_pressure_extended), so the strut would sit on its top-out stop; "
+                            "lower air_pressure_extended or piston_area")
+        parked = st.oleo.stroke_at_air_force(load)
+        if not parked < st.oleo.stroke:
+            raise sub.error("stroke", f"the parked oleo load {_lbf(load)} needs a stroke of {parked:.3f} m, not less "
+                                      f"than the full stroke {st.oleo.stroke:.3f} m: the strut would sit on its "
+                                      "bottoming stop; raise air_pressure_extended, piston_area or stroke")
+    per_strut = {st.name: sum(1 for w in ac.wheels if w.strut == st.name) for st in ac.struts}
+    for w in ac.wheels:
+        i = ac.strut_index(w.strut)
+        load = (f0[i] + ac.struts[i].unsprung_mass * G0) / per_strut[w.strut]
+        if not load < w.tire.bottomed_load:
+            raise wheel_sections[w.name].error(
+                "tire", f"the parked load of wheel {w.name!r}, {_lbf(load)}, is not below its tire's bottomed load "
+                        f"{_lbf(w.tire.bottomed_load)} (bottomed_load in {w.tire.path or w.tire.name}): the tire "
+                        "would be crushed to the rim parked")
 
 

@@ -77,15 +77,21 @@ def cmd_run(args) -> int:
     if args.tire_model:
         scenario = scenario.with_(tire_model=check_tire_model(args.tire_model))
     if args.rate:
-        scenario = scenario.with_(output_rate=_quantity(args.rate, "frequency", "--rate"))
+        from .scenario import check_output_rate
+
+        rate = check_output_rate(_quantity(args.rate, "frequency", "--rate"), scenario.duration)
+        scenario = scenario.with_(output_rate=rate)
     out = Path(args.output) if args.output else scenario.output_path or \
         Path("out") / f"{Path(args.scenario).stem}-{scenario.tire_model}.mcap"
     if out.exists() and out.is_dir():
         raise InputError("is a directory; give a file name ending in .mcap", key="--output", file=str(out))
     if out.suffix.lower() != ".mcap":
         raise InputError("an output file name must end in .mcap", file=str(out), key="--output")
-    if not out.parent.exists():
-        out.parent.mkdir(parents=True, exist_ok=True)
+    parent = next((p for p in out.parents if p.exists()), None)
+    if parent is not None and not parent.is_dir():
+        raise InputError(f"{str(parent)!r} is a file, not a folder; expected a path in a folder", file=str(out),
+                         key="--output")
+    out.parent.mkdir(parents=True, exist_ok=True)
     model = build_model(scenario)
     sink = McapSink(out, force=args.force)
     progress = None if args.quiet else _progress_printer(sys.stderr)
@@ -103,7 +109,7 @@ def cmd_run(args) -> int:
                 result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
             except SimulationError as exc:  # trim failed: the file still says why
                 sink.abort("failed", str(exc))
-                print(f"taxi-sim: run failed: {exc} (see {sink.final_path})", file=sys.stderr)
+                print(f"taxi-sim: run failed: {exc} (see {sink.final_path or out})", file=sys.stderr)
                 return 1
             except KeyboardInterrupt as exc:
                 sink.abort("interrupted", getattr(exc, "reason", "interrupted"))
@@ -309,7 +315,7 @@ def _guess_kind(path, load_yaml):
     keys = set(sec.keys())
     if "base" in keys and "axes" in keys:
         return "sweep"
-    if {"aircraft", "runway"} & keys and "speed" in keys:
+    if {"aircraft", "runway"} & keys:
         return "scenario"
     if "struts" in keys or "wheels" in keys:
         return "aircraft"

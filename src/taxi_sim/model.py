@@ -313,7 +313,11 @@ class AircraftModel:
         n = c.exponent
         v = c.air_volume - c.piston_area * s
         # integral of the polytropic force from 0 to s, minus atmosphere
-        e_air = c.p0_abs * c.air_volume ** n * (v ** (1 - n) - c.air_volume ** (1 - n)) / (n - 1) - c.p_atm * c.piston_area * s
+        isothermal = np.isclose(n, 1.0)
+        m = np.where(isothermal, 2.0, n)  # placeholder exponent where the log form applies
+        e_poly = c.p0_abs * c.air_volume ** m * (v ** (1 - m) - c.air_volume ** (1 - m)) / (m - 1)
+        e_log = c.p0_abs * c.air_volume * np.log(c.air_volume / v)
+        e_air = np.where(isothermal, e_log, e_poly) - c.p_atm * c.piston_area * s
         over = np.maximum(s - c.stroke, 0.0)
         under = np.minimum(s, 0.0)
         return e_air + 0.5 * c.stop_stiffness * (over ** 2 + under ** 2)

@@ -45,6 +45,10 @@ _FEATURE_KEYS = {
 _PROFILE_KEYS = ("points", "features", "csv", "extent")
 _TOP_KEYS = ("name", "description", "length_unit")
 
+#: Most spalls one ``spalls`` feature may hold (building the profile costs about 0.2 s per 1,000,
+#: growing faster than linearly).
+MAX_SPALLS = 1000
+
 
 # --------------------------------------------------------------------------
 # Profile
@@ -632,8 +636,9 @@ def _parse_feature(feat: Section, ctx: _Context) -> Profile:
         return dip(start, length, depth)
     count = feat.raw("count")
     if isinstance(count, bool) or not isinstance(count, (int, float)) or not np.isfinite(count) \
-            or int(count) != count or count < 1:
-        raise feat.error("count", f"got {count!r}; expected a whole number of spalls, at least 1")
+            or int(count) != count or count < 1 or count > MAX_SPALLS:
+        raise feat.error("count", f"got {count!r}; expected a whole number of spalls, at least 1 and at most "
+                                  f"{MAX_SPALLS:,} (a longer series is a measured profile: give it as a csv)")
     spacing = _length(feat, "spacing", ctx, positive=True)
     if spacing < length:
         raise feat.error("spacing", f"spacing {ctx.show(spacing)} is smaller than length {ctx.show(length)}, "
@@ -646,6 +651,9 @@ def _read_csv(sec: Section, ctx: _Context, name: str) -> Profile:
     path = sec.path_value("csv")
     key = sec.keypath("csv")
     here = f"(the csv given by {key!r} in {sec.file}:{sec.line('csv')})"
+    if path.is_dir():
+        raise sec.error("csv", f"{str(path)!r} is a folder; expected a path to a two-column x, z file, relative "
+                               "to the runway file's folder")
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
@@ -672,15 +680,17 @@ def _read_csv(sec: Section, ctx: _Context, name: str) -> Profile:
         header = True
     if header:
         rows, fields = rows[1:], fields[1:]
-    if len(rows) < 2:
-        raise fail(f"has {len(rows)} data row{'s' if len(rows) != 1 else ''}; a profile needs at least 2 rows "
-                   "of x, z (comma or whitespace separated, an optional header row)")
     counts = np.fromiter(map(len, fields), dtype=np.intp, count=len(fields))
     bad = np.flatnonzero(counts != 2)
     if bad.size:
         k = int(bad[0])
+        other = next((c for c in ";|" if c in lines[rows[k]]), None) if delimiter is None else None
+        hint = f" ({other!r} is not a separator)" if other else ""
         raise fail(f"row has {counts[k]} column{'s' if counts[k] != 1 else ''}, expected 2 (x, z) separated by "
-                   f"{'commas' if delimiter else 'whitespace'}", line=rows[k] + 1)
+                   f"{'commas' if delimiter else 'whitespace'}{hint}", line=rows[k] + 1)
+    if len(rows) < 2:
+        raise fail(f"has {len(rows)} data row{'s' if len(rows) != 1 else ''}; a profile needs at least 2 rows "
+                   "of x, z (comma or whitespace separated, an optional header row)")
     flat = [t for f in fields for t in f]
     try:
         values = np.array(list(map(float, flat)), dtype=np.float64).reshape(-1, 2)

@@ -146,20 +146,26 @@ def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[floa
 def build_model(scenario: Scenario, tire_model: str | None = None, aircraft: Aircraft | None = None,
                 runway: Runway | None = None, **model_options) -> AircraftModel:
     """Load the scenario's aircraft and runway (once) and build the model."""
+    from .scenario import check_start_conditions
+
     aircraft = aircraft or load_aircraft(scenario.aircraft)
     runway = runway or load_runway(scenario.runway)
     check_start(scenario, aircraft, runway)
-    return AircraftModel(aircraft, runway, tire_model or scenario.tire_model, scenario.speed,
-                         scenario.start_x, **model_options)
+    model = AircraftModel(aircraft, runway, tire_model or scenario.tire_model, scenario.speed,
+                          scenario.start_x, **model_options)
+    check_start_conditions(scenario, model)
+    return model
 
 
 def check_start(scenario: Scenario, aircraft: Aircraft, runway: Runway) -> None:
     """The gear must be on the profile at the start, and the nose gear at the end."""
     nose = aircraft.nose_strut.x
-    x_first, x_last = runway.extent
+    sides = [runway.left] if runway.is_uniform else [runway.left, runway.right]
+    x_first = max(p.extent[0] for p in sides)  # the shorter side decides
+    x_last = min(p.extent[1] for p in sides)
     behind = min(s.x for s in aircraft.struts) - nose
     r = max(w.tire.outside_radius for w in aircraft.wheels)
-    where = dict(file=scenario.path or None, key="start_x")
+    where = scenario.where("start_x")
     if scenario.start_x + behind - r < x_first:
         raise InputError(f"the rearmost gear starts at runway x = {scenario.start_x + behind:.2f} m, before the "
                          f"profile's first vertex at {x_first:.2f} m; start_x must be at least "

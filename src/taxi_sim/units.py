@@ -70,8 +70,12 @@ def registry():
     return ureg
 
 
+def _article(word: str) -> str:
+    return f"an {word}" if word[:1] in "aeiou" else f"a {word}"
+
+
 def _bad(reason, kind, file, key, line):
-    return InputError(f"{reason}; expected a {kind.replace('_', ' ')} such as {EXAMPLES[kind]}"
+    return InputError(f"{reason}; expected {_article(kind.replace('_', ' '))} such as {EXAMPLES[kind]}"
                       " (a bare number is SI)", file=file, key=key, line=line)
 
 
@@ -124,7 +128,7 @@ def to_si(value, kind: str, *, file=None, key=None, line=None, default_unit: str
         magnitude = registry().Quantity(number, unit).to(target).magnitude
     except pint.errors.DimensionalityError:
         hint = " (lb is a mass: write lbf for a force)" if kind == "force" and unit_text.strip() == "lb" else ""
-        raise _bad(f"{value!r} is a {_dimension_name(unit)}, not a {kind.replace('_', ' ')}{hint}",
+        raise _bad(f"{value!r} is {_article(_dimension_name(unit))}, not {_article(kind.replace('_', ' '))}{hint}",
                    kind, file, key, line) from None
     return float(magnitude)
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from pathlib import Path
 
 import yaml
@@ -17,6 +18,9 @@ from .errors import InputError
 from .units import to_si
 
 _MISSING = object()
+
+#: A bare number written as text: YAML 1.1 (PyYAML) reads ``1e-6`` and ``-1e-8`` as strings.
+_PLAIN_NUMBER = re.compile(r"^\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\s*$")
 
 
 class LineDict(dict):
@@ -55,9 +59,10 @@ def _construct_mapping(loader, node):
         if key in result and index >= merged and result.lines.get(key, -1) < 0:
             pass  # an explicit key overrides a merged one
         elif key in result:
-            raise InputError(f"key {key!r} appears twice in the same mapping",
-                             file=getattr(loader, "source_path", None), key=key,
-                             line=key_node.start_mark.line + 1)
+            # Reported after loading, when the key path of this mapping is known (_raise_duplicate).
+            if getattr(loader, "duplicate", None) is None:
+                loader.duplicate = (result, key, key_node.start_mark.line + 1, abs(result.lines[key]))
+            continue
         result[key] = loader.construct_object(value_node, deep=True)
         result.lines[key] = key_node.start_mark.line + 1 if index >= merged else -(key_node.start_mark.line + 1)
     return result
@@ -101,11 +106,12 @@ def load_yaml(path, what: str = "file") -> "Section":
     except FileNotFoundError:
         raise InputError(f"{what} not found", file=str(path)) from None
     except IsADirectoryError:
-        raise InputError(f"is a directory, expected a {what} (YAML)", file=str(path)) from None
+        raise InputError(f"is a directory, expected {_article(what)} {what} (YAML)", file=str(path)) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read {what}: {exc}", file=str(path)) from None
     loader = _Loader(text)
     loader.source_path = str(path)
+    loader.duplicate = None
     try:
         data = loader.get_single_data()
     except yaml.MarkedYAMLError as exc:
@@ -121,10 +127,49 @@ def load_yaml(path, what: str = "file") -> "Section":
         raise InputError(f"YAML error: {exc}", file=str(path)) from None
     finally:
         loader.dispose()
+    if loader.duplicate is not None:
+        _raise_duplicate(data, loader.duplicate, str(path))
     if not isinstance(data, LineDict):
-        raise InputError(f"a {what} must be a YAML mapping of keys to values, got "
+        raise InputError(f"{_article(what)} {what} must be a YAML mapping of keys to values, got "
                          f"{_type_name(data) if data is not None else 'an empty file'}", file=str(path))
     return Section(data, file=str(path), path="")
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1].lower() in "aeiou" else "a"
+
+
+def _find_path(node, target, path=""):
+    """Dotted key path (as :meth:`Section.keypath` writes it) of the mapping ``target`` inside ``node``."""
+    if node is target:
+        return path
+    if isinstance(node, dict):
+        for key, value in node.items():
+            found = _find_path(value, target, f"{path}.{key}" if path else str(key))
+            if found is not None:
+                return found
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            found = _find_path(value, target, f"{path}[{i}]")
+            if found is not None:
+                return found
+    return None
+
+
+def _raise_duplicate(data, duplicate, file):
+    mapping, key, line, first = duplicate
+    parent = _find_path(data, mapping)
+    keypath = f"{parent}.{key}" if parent else key
+    kind = _NAMED.get(parent.rsplit(".", 1)[-1] if parent else "")
+    if kind:
+        reason = (f"two {kind}s named {key!r} (lines {first} and {line}); {kind} names must be unique")
+    else:
+        reason = f"key {key!r} appears twice in the same mapping (lines {first} and {line}); a key may appear once"
+    raise InputError(reason, file=file, key=keypath, line=line)
+
+
+#: Mappings whose keys are names of things, for the duplicate-key message.
+_NAMED = {"struts": "strut", "wheels": "wheel", "stations": "station", "modes": "mode"}
 
 
 def _type_name(value) -> str:
@@ -263,6 +308,8 @@ class Section:
         value = self.raw(key, default)
         if key not in self.data:
             return value
+        if isinstance(value, str) and _PLAIN_NUMBER.match(value):
+            value = float(value)  # YAML 1.1 reads 1e-6 (no dot) as text
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.error(key, f"expected a number, got {_type_name(value)}")
         if not math.isfinite(value):

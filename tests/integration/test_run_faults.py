@@ -37,3 +37,24 @@ def test_a_wheel_far_off_the_ground_stops_the_run(tmp_path):
     r = simulate(sc)
     assert r.status == "failed"
     assert "wheel far off the ground" in r.reason and "t = " in r.reason
+
+
+def test_tire_deflection_beyond_its_physical_limit_is_a_fault():
+    """The check itself, on outputs of a real run with one wheel's deflection pushed past B_b + (R0 - B_b)/2."""
+    import numpy as np
+
+    from taxi_sim.errors import SimulationError
+    from taxi_sim.simulation import _check_faults
+
+    sc = load_scenario(DATA / "scenario-flat.yaml").with_(duration=0.05, output_rate=100.0)
+    r = simulate(sc)
+    out = {topic: {k: np.array(v, copy=True) for k, v in fields.items()} for topic, fields in r.topics.items()}
+    out["_surface_above_axle"] = np.zeros((len(r.times), r.model.n_wheels), dtype=bool)
+    _check_faults(r.model, r.times, out)  # as run: no fault
+    tire = r.model.aircraft.wheels[2].tire
+    limit = tire.bottomed_deflection + 0.5 * (tire.outside_radius - tire.bottomed_deflection)
+    out["/wheel/main-left-o"]["deflection_m"][3] = limit + 0.01
+    with pytest.raises(SimulationError) as exc:
+        _check_faults(r.model, r.times, out)
+    assert "wheel main-left-o" in str(exc.value) and "beyond its physical limit" in str(exc.value)
+    assert exc.value.time == pytest.approx(r.times[3])

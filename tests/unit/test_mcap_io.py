@@ -605,3 +605,16 @@ def test_bad_inputs_are_rejected(tmp_path):
     assert run["/x"]["n"].tolist() == [2] and run.status == "ok"
     with pytest.raises(InputError):
         read_mcap(tmp_path / "missing.mcap")
+
+
+def test_reader_names_a_file_that_is_not_mcap(tmp_path):
+    from taxi_sim.errors import InputError
+
+    empty = tmp_path / "empty.mcap"
+    empty.write_bytes(b"")
+    text = tmp_path / "notes.mcap"
+    text.write_text("hello")
+    for path, words in ((empty, "an empty file"), (text, "do not start with the MCAP magic")):
+        with pytest.raises(InputError) as exc:
+            read_mcap(path)
+        assert path.name in str(exc.value) and words in str(exc.value)

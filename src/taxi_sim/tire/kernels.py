@@ -26,6 +26,9 @@ except ImportError:  # pragma: no cover
 
 ENABLED = HAVE_NUMBA and os.environ.get("TAXI_SIM_JIT", "1") != "0"
 
+#: Elements reaching beyond this many outside radii from the axle are cut there first (accuracy).
+CLIP = 2.0
+
 # Output rows of the kernels.
 VERTICAL, DRAG, PRESSURE, AREA_V, AREA_U, LOST, FBV, FBU, DEFLECTION, CONTACT, ABOVE = range(11)
 N_ROWS = 11
@@ -59,6 +62,12 @@ def pneumatic_one(px, pz, x_s, z_s, r0, rbw, area_scale, volume_scale, force_sca
         v1 = (pz[j] - z_s) * inv
         du = (px[j + 1] - x_s) * inv - u1
         dv = (pz[j + 1] - z_s) * inv - v1
+        if du > 0.0 and (u1 < -CLIP or u1 + du > CLIP):  # long elements: keep the part near the tire
+            ua = max(u1, -CLIP)
+            ub = min(u1 + du, CLIP)
+            va = v1 + (ua - u1) / du * dv
+            vb = v1 + (ub - u1) / du * dv
+            u1, v1, du, dv = ua, va, ub - ua, vb - va
         dd = du * du + dv * dv
         pd = u1 * du + v1 * dv
         pp = u1 * u1 + v1 * v1
@@ -118,7 +127,7 @@ def pneumatic_one(px, pz, x_s, z_s, r0, rbw, area_scale, volume_scale, force_sca
                         rm = 1.0
                     fbv_n += -fb * vm / rm  # Eq. 29a
                     fbu_n += fb * um / rm   # Eq. 29b
-    area_v = area_scale * av
+    area_v = max(area_scale * av, 0.0)  # never negative; rounding at grazing contact
     area_u = area_scale * au
     lost = 0.0 - volume_scale * lost_int
     held = min(max(lost, 0.0), max_lost)

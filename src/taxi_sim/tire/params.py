@@ -142,10 +142,16 @@ def load_tire(path) -> TireParameters:
         table = np.array(table, dtype=float)
         if len(table) < 2:
             raise sec.error("load_deflection", "needs at least two [deflection, load] pairs")
-        if np.any(np.diff(table[:, 0]) <= 0):
-            raise sec.error("load_deflection", "deflections must increase from row to row")
         if np.any(table[:, 0] < 0) or np.any(table[:, 1] < 0):
             raise sec.error("load_deflection", "deflections and loads must not be negative")
+        for i in range(1, len(table)):
+            if not table[i, 0] > table[i - 1, 0]:
+                raise InputError(f"deflections must increase from row to row: {rows[i][0]!r} after {rows[i - 1][0]!r}",
+                                 file=sec.file, key=f"load_deflection[{i}]", line=item_line(rows, i))
+            if table[i, 1] < table[i - 1, 1]:
+                raise InputError(f"loads must not decrease from row to row: {rows[i][1]!r} after {rows[i - 1][1]!r} "
+                                 "(a tire does not get softer as it deflects more)",
+                                 file=sec.file, key=f"load_deflection[{i}]", line=item_line(rows, i))
     name = sec.string("name", Path(path).stem)
 
     def where(key, reason):
@@ -156,4 +162,38 @@ def load_tire(path) -> TireParameters:
                      path=str(path)).items():
         object.__setattr__(params, k, v)
     check_parameters(params, where)
+    check_calibration(params, where)
     return params
+
+
+def check_calibration(p: TireParameters, where=None) -> None:
+    """Raise InputError unless the pneumatic model calibrated to ``p`` has a rising flat-surface curve.
+
+    Parameters in the right order can still be inconsistent: the bottoming
+    constant C_b comes from L_b less the load the gas pressure alone gives at
+    B_b, and is not positive when L_b is too close to L_t for the gap between
+    B_t and B_b; a load that falls as the tire deflects more can follow.
+    """
+    from .pneumatic import PneumaticTire
+
+    where = where or (lambda key, reason: InputError(reason, file=p.path or None, key=key))
+    tire = PneumaticTire(p)
+    if not tire.constants.bottoming_constant > 0:
+        r = tire.flat_curve([p.bottomed_deflection])
+        gas = float(r.vertical[0] - r.bottoming_vertical[0])
+        raise where("bottomed_load", f"L_b = {p.bottomed_load / _LBF:,.0f} lbf is not above the {gas / _LBF:,.0f} lbf "
+                                     "that the gas pressure alone gives at B_b, so the bottoming constant C_b "
+                                     "would not be positive; expected a larger bottomed_load, or a "
+                                     "bottomed_deflection nearer bottoming_deflection")
+    d = np.linspace(0.0, p.bottomed_deflection, 401)
+    f = tire.flat_curve(d).vertical
+    falls = np.flatnonzero(np.diff(f) < 0)
+    if falls.size:
+        at = d[falls[0]]
+        raise where("bottomed_deflection", f"with these parameters the model's flat-surface load falls as the tire "
+                                           f"deflects past {at / 0.0254:.2f} in ({at:.4f} m), before B_b; expected a "
+                                           "bottomed_deflection nearer bottoming_deflection (the paper's C-130 tire: "
+                                           "13.4 and 14.0 in)")
+
+
+_LBF = 4.4482216152605  # N per lbf

@@ -24,6 +24,7 @@ import numpy as np
 
 from .closed_forms import volume_constant
 from . import kernels
+from .kernels import CLIP
 from .loads import TireLoads, loads_from_rows
 from .params import TireParameters
 
@@ -226,6 +227,15 @@ def _evaluate(c, px, pz, xs, zs):
     v1 = (pz[j] - zs2) * inv
     du = (px[j + 1] - xs2) * inv - u1
     dv = (pz[j + 1] - zs2) * inv - v1
+    # long elements (the padded ends): keep the part near the tire, so no digits are lost
+    long_ = (du > 0.0) & ((u1 < -CLIP) | (u1 + du > CLIP))
+    if long_.any():
+        ua = np.where(long_, np.maximum(u1, -CLIP), u1)
+        ub = np.where(long_, np.minimum(u1 + du, CLIP), u1 + du)
+        safe = np.where(du > 0.0, du, 1.0)
+        va = v1 + (ua - u1) / safe * dv
+        vb = v1 + (ub - u1) / safe * dv
+        u1, v1, du, dv = ua, np.where(long_, va, v1), ub - ua, np.where(long_, vb - va, dv)
     dd = du * du + dv * dv
     pd = u1 * du + v1 * dv
     pp = u1 * u1 + v1 * v1
@@ -255,7 +265,7 @@ def _evaluate(c, px, pz, xs, zs):
         width_int += wg * (1.0 - r2 * r2)
         volume_int += wg * v * (1.0 - r2) ** 2
     du_span = du * span
-    footprint_area = c.area_scale * (du_span * width_int).sum(axis=1)          # Eqs. 3a, 5, 11
+    footprint_area = np.maximum(c.area_scale * (du_span * width_int).sum(axis=1), 0.0)  # Eqs. 3a, 5, 11
     drag_area = c.area_scale * ((dv * span) * width_int).sum(axis=1)           # Eqs. 3b, 6
     lost = 0.0 - c.volume_scale * (du_span * volume_int).sum(axis=1)          # Eqs. 3c, 17
     v_top = np.maximum(v1 + t_lo * dv, v1 + t_hi * dv)
