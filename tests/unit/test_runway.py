@@ -164,7 +164,7 @@ def test_spalls_vertices_and_pitch():
     for lead in (10.0, 12.0, 14.0):
         want += [[lead, 0], [lead, -0.05], [lead + 0.5, -0.05], [lead + 0.5, 0]]
     np.testing.assert_allclose(vertices(p), want, rtol=0, atol=1e-15)
-    assert p.obstacles() == pytest.approx([(10.0, 10.5), (12.0, 12.5), (14.0, 14.5)])
+    np.testing.assert_allclose(np.array(p.obstacles()), [(10.0, 10.5), (12.0, 12.5), (14.0, 14.5)], rtol=1e-12)
 
 
 def test_spalls_edge_to_edge_is_one_dip():
