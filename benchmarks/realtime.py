@@ -23,7 +23,7 @@ import sys
 import tempfile
 import time
 
-from _common import ROOT, cpu_median
+from _common import ROOT
 
 from taxi_sim import load_scenario, simulate
 from taxi_sim.benchmark import BENCHMARK_SCENARIOS

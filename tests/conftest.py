@@ -1,10 +1,14 @@
 import os
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 
 os.environ.setdefault("MPLBACKEND", "Agg")
+
+# test helper modules (clitools) live beside this file
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
 import pytest  # noqa: E402

@@ -13,9 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
 from .tire.params import TireParameters, load_tire
-from .units import to_si
 from .yamlio import load_yaml
 
 G0 = 9.80665  # standard gravity [m/s^2]

@@ -9,14 +9,14 @@ wrong, and there is no traceback.
 
 from __future__ import annotations
 
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 from taxi_sim.cli import main
+
+from clitools import assert_one_line_error, run_cli, taxi_sim_command  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 TIRE = ROOT / "tests" / "data" / "tire-c130.yaml"
@@ -33,32 +33,6 @@ TIRE_KEYS = {
     "bottomed_deflection": "14.0 in",
     "bottomed_load": "130000 lbf",
 }
-
-
-def run_cli(capsys, *argv):
-    rc = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return rc, out, err
-
-
-def taxi_sim_command():
-    exe = shutil.which("taxi-sim")
-    if exe:
-        return [exe]
-    return [sys.executable, "-c", "from taxi_sim.cli import main; raise SystemExit(main())"]
-
-
-def assert_one_line_error(rc, out, err, *needles):
-    """Exit 2, one stderr line holding every needle, no traceback anywhere."""
-    assert rc == 2, f"exit status {rc}, stderr: {err!r}"
-    lines = err.strip("\n").splitlines()
-    assert len(lines) == 1, f"expected one line on stderr, got {lines!r}"
-    line = lines[0]
-    assert line.startswith("taxi-sim: error: "), line
-    for needle in needles:
-        assert needle in line, f"{needle!r} not in {line!r}"
-    assert "Traceback" not in err and "Traceback" not in out
-    return line
 
 
 def tire_text(drop=(), **values):

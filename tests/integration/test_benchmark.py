@@ -1,7 +1,6 @@
 """`taxi-sim benchmark` end to end on a short duration (not timed)."""
 
 import json
-from pathlib import Path
 
 from taxi_sim.cli import main
 

@@ -7,15 +7,15 @@ subprocess, as a user would.  CSV values are compared with direct library calls.
 
 from __future__ import annotations
 
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from taxi_sim.cli import main
+
+from clitools import run_cli, taxi_sim_command  # noqa: E402
 from taxi_sim.runway import load_runway
 from taxi_sim.tire import PneumaticTire, SpringTire, load_tire
 
@@ -38,21 +38,6 @@ AXLE_M = 23.5 * IN
 # A step of 2**-7 m is exact in binary and printed exactly by the CSV's %.10g, so the
 # axle positions read back from the CSV are the positions the CLI evaluated.
 STEP_M = 2.0 ** -7
-
-
-def run_cli(capsys, *argv):
-    """``taxi-sim argv`` in-process: (exit status, stdout, stderr)."""
-    rc = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return rc, out, err
-
-
-def taxi_sim_command():
-    """The installed console script, or an equivalent Python invocation."""
-    exe = shutil.which("taxi-sim")
-    if exe:
-        return [exe]
-    return [sys.executable, "-c", "from taxi_sim.cli import main; raise SystemExit(main())"]
 
 
 def read_csv(path):

@@ -21,6 +21,8 @@ import pytest
 
 from taxi_sim.aircraft import load_aircraft
 from taxi_sim.cli import main
+
+from clitools import assert_one_line_error, run_cli  # noqa: E402
 from taxi_sim.errors import InputError
 from taxi_sim.model import AircraftModel
 from taxi_sim.runway import load_runway
@@ -48,25 +50,6 @@ features:
 # --------------------------------------------------------------------------
 # helpers
 # --------------------------------------------------------------------------
-def run_cli(capsys, *argv):
-    rc = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return rc, out, err
-
-
-def assert_one_line_error(rc, out, err, *needles):
-    """Exit 2, one stderr line holding every needle, no traceback anywhere."""
-    assert rc == 2, f"exit status {rc}, stderr: {err!r}"
-    lines = err.strip("\n").splitlines()
-    assert len(lines) == 1, f"expected one line on stderr, got {lines!r}"
-    line = lines[0]
-    assert line.startswith("taxi-sim: error: "), line
-    for needle in needles:
-        assert needle in line, f"{needle!r} not in {line!r}"
-    assert "Traceback" not in err and "Traceback" not in out
-    return line
-
-
 def no_mcap_left(folder: Path):
     left = sorted(p.name for p in folder.rglob("*") if ".mcap" in p.name)
     assert not left, f"a bad input left {left} behind"

@@ -1,6 +1,5 @@
 """Runs that are interrupted, killed or fail lose nothing, and never overwrite a good file by accident."""
 
-import os
 import signal
 import subprocess
 import sys

@@ -94,8 +94,6 @@ def test_compiled_and_scipy_runs_agree_within_tolerance(tire_model):
 def test_simplified_profile_is_the_same_surface_within_a_micrometre():
     from taxi_sim.model import simplified
 
-    x = np.array([0.0, 1.0, 2.0, 2.0, 3.0, 3.5, 4.0, 6.0, 6.0, 7.0])
-    z = np.array([0.0, 0.0, 0.0, 0.1, 0.2, 0.25, 0.3, 0.3, 0.0, 0.0])
     # the same surface with thousands of vertices, rounded to the nanometre as a CSV would be
     pieces = [np.linspace(a, b, 1000, endpoint=False) for a, b in ((0, 2), (2, 6), (6, 7))]
     fx = np.concatenate([pieces[0], [2.0], pieces[1], [6.0], pieces[2], [7.0]])

@@ -105,7 +105,6 @@ def test_energy_decays_with_damping_on():
 
 
 def _jacobian(model, y, eps=1e-7):
-    f0 = model.rhs(0.0, y)
     J = np.empty((len(y), len(y)))
     for k in range(len(y)):
         d = np.zeros_like(y)
