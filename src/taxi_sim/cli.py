@@ -94,17 +94,19 @@ def cmd_run(args) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     model = build_model(scenario)
     sink = McapSink(out, force=args.force)
-    progress = None if args.quiet else _progress_printer(sys.stderr)
+    show = None if args.quiet else _progress_printer(sys.stderr)
     notice = None if args.quiet else _slow_start_notice(sys.stderr)
-    if notice is not None:
-        first = progress
+    signals = None
 
-        def progress(t, duration):  # noqa: F811 - the first progress call ends the notice
+    def progress(t, duration):  # after each output batch: the safe point for signals
+        if notice is not None:
             notice.cancel()
-            if first is not None:
-                first(t, duration)
+        signals.check()
+        if show is not None:
+            show(t, duration)
+
     try:
-        with _signals_as_interrupts():
+        with _signals_as_interrupts() as signals:
             try:
                 result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
             except SimulationError as exc:  # trim failed: the file still says why
@@ -140,20 +142,39 @@ class RunInterrupted(KeyboardInterrupt):
         super().__init__(self.reason)
 
 
+class _Signals:
+    """SIGINT and SIGTERM during a run, taken at a safe point.
+
+    The first signal is recorded and raised as :class:`RunInterrupted` by
+    :meth:`check`, which the run calls between output batches (never inside
+    the writing of a file); a second signal raises at once.
+    """
+
+    def __init__(self):
+        self.signum = None
+
+    def handler(self, signum, frame):
+        if self.signum is not None:
+            raise RunInterrupted(signum)
+        self.signum = signum
+
+    def check(self):
+        if self.signum is not None:
+            raise RunInterrupted(self.signum)
+
+
 @contextlib.contextmanager
 def _signals_as_interrupts():
-    """Turn SIGINT and SIGTERM into :class:`RunInterrupted` while a run goes."""
-    def handler(signum, frame):
-        raise RunInterrupted(signum)
-
+    """Record SIGINT and SIGTERM while a run goes; yields the :class:`_Signals` to check."""
+    state = _Signals()
     old = {}
     for sig in (signal.SIGINT, signal.SIGTERM):
         try:
-            old[sig] = signal.signal(sig, handler)
+            old[sig] = signal.signal(sig, state.handler)
         except ValueError:  # not the main thread
             pass
     try:
-        yield
+        yield state
     finally:
         for sig, h in old.items():
             signal.signal(sig, h)
