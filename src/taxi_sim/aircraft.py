@@ -41,6 +41,12 @@ class Oleo:
     seal_friction: float = 0.0      # Coulomb magnitude [N]
     stop_stiffness: float | None = None   # top-out and bottoming stops [N/m]; default from the strut
     atmospheric_pressure: float = STANDARD_ATMOSPHERE
+    # Read by taxi_sim.kernels.strut (the strut force law); the defaults give the 0.1 behaviour.
+    metering_pin: tuple = ()        # ((stroke, compression orifice area, rebound area or None), ...) [m, m^2]
+    servicing: str = "extended"     # 'isothermal': reference state at the parked stroke; 'extended': at s = 0
+    bearing_friction_coefficient: float = 0.0
+    bearing_spacing_extended: float = 0.0      # b0 [m]
+    axle_below_bearing_extended: float = 0.0   # L0 [m]
 
     def air_force(self, s):
         """Polytropic air spring force [N] (DESIGN.md, Aircraft)."""

@@ -1,0 +1,188 @@
+"""Oleo-pneumatic strut force: the one implementation (compiled, scalar).
+
+Stroke s is compression positive (0 = fully extended); stroke rate s' > 0 in
+compression.  The force pushes the airframe up and the axle down.  Equation
+numbers (S1-S6) are those of docs/aircraft-model.md, "Oleo strut".
+
+- Air spring (S1): isothermal servicing fixes the reference state
+  (p_ref, V_ref) at the static stroke s_ref; motion from there is polytropic:
+  F_a = A_a [p_ref (V_ref / (V0 - A_a s))^n - p_atm],  V_ref = V0 - A_a s_ref.
+  With s_ref = 0 and p_ref = p0 this is the law referenced to full extension.
+- Orifice damping (S2): F_h = k(s) s'|s'|, k = rho A_h^3 / (2 (C_d A_n(s))^2);
+  A_n(s) from a metering-pin table (piecewise linear in stroke, held beyond
+  its ends), separate compression and rebound tables.
+- Friction (S3): (F_seal + mu_b N) tanh(s'/v_f), with N the bearing normal
+  load from the drag load F_d at the axle: lower bearing F_d (L + b)/b, upper
+  F_d L/b, so N = |F_d| (1 + 2 L/b), L = L0 - s (axle below the lower bearing),
+  b = b0 + s (bearing spacing); Currey, Aircraft Landing Gear Design (AIAA 1988),
+  Sec. 5.3.
+- Stops (S4): linear springs beyond s = 0 and s = stroke, with damping.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..tire.kernels import njit
+
+#: Stroke-rate scale [m/s] over which friction builds up (tanh smoothing of Coulomb friction).
+FRICTION_VELOCITY = 0.05
+#: Damping ratio of the top-out and bottoming stops, on the unsprung mass.
+STOP_DAMPING_RATIO = 0.3
+#: The air law is held beyond this fraction of the stroke that would compress the gas to nothing.
+MAX_AIR_FRACTION = 0.98
+#: Smallest bearing spacing [m] used in the bearing-load lever arm (guards b -> 0).
+MIN_BEARING_SPACING = 1e-3
+
+# Rows of the per-strut parameter array SP (rows x n_struts).
+(STROKE, AREA, V0, P_REF, S_REF, EXPONENT, P_ATM, MAX_AIR, K_STOP, C_STOP, SEAL, MU_BEARING,
+ BEARING_SPACING, AXLE_BELOW_BEARING, N_PIN) = range(15)
+N_PARAMS = 15
+# Rows of the metering-pin array PIN (n_struts x 3 x n_points).
+PIN_STROKE, PIN_K_COMPRESSION, PIN_K_REBOUND = range(3)
+# Entries of the output vector filled by strut_force.
+TOTAL, AIR, HYDRAULIC, FRICTION, STOP = range(5)
+N_OUT = 5
+
+
+@njit(cache=True)
+def _table(xs, ys, n, x):
+    """Piecewise-linear y(x) through the first n points, held beyond the ends."""
+    if n == 1 or x <= xs[0]:
+        return ys[0]
+    if x >= xs[n - 1]:
+        return ys[n - 1]
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if xs[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    w = (x - xs[lo]) / (xs[hi] - xs[lo])
+    return ys[lo] + w * (ys[hi] - ys[lo])
+
+
+@njit(cache=True)
+def air_force(i, s, SP):
+    """Air-spring force [N] of strut i at stroke s (S1)."""
+    area = SP[AREA, i]
+    v0 = SP[V0, i]
+    s_air = min(s, SP[MAX_AIR, i])
+    v_ref = v0 - area * SP[S_REF, i]
+    return area * (SP[P_REF, i] * (v_ref / (v0 - area * s_air)) ** SP[EXPONENT, i] - SP[P_ATM, i])
+
+
+@njit(cache=True)
+def strut_force(i, s, sd, drag, SP, PIN, damping, out):
+    """Force of strut i at stroke s, stroke rate sd and axle drag load drag; parts into out[0:5].
+
+    Returns the total [N] (also out[TOTAL]).  ``damping`` False turns off the
+    orifice, friction and stop damping (energy tests).
+    """
+    air = air_force(i, s, SP)
+    over = s - SP[STROKE, i]
+    stop = 0.0
+    if s < 0.0:
+        stop = SP[K_STOP, i] * s
+    elif over > 0.0:
+        stop = SP[K_STOP, i] * over
+    hyd = 0.0
+    fric = 0.0
+    if damping:
+        n = int(SP[N_PIN, i])
+        row = PIN_K_COMPRESSION if sd >= 0.0 else PIN_K_REBOUND
+        k = _table(PIN[i, PIN_STROKE], PIN[i, row], n, s)
+        hyd = k * sd * abs(sd)
+        normal = 0.0
+        if SP[MU_BEARING, i] > 0.0:
+            b = max(SP[BEARING_SPACING, i] + s, MIN_BEARING_SPACING)
+            lever = max(SP[AXLE_BELOW_BEARING, i] - s, 0.0)
+            normal = abs(drag) * (1.0 + 2.0 * lever / b)
+        fric = (SP[SEAL, i] + SP[MU_BEARING, i] * normal) * math.tanh(sd / FRICTION_VELOCITY)
+        if s < 0.0 or over > 0.0:
+            stop += SP[C_STOP, i] * sd
+    total = air + hyd + fric + stop
+    out[TOTAL] = total
+    out[AIR] = air
+    out[HYDRAULIC] = hyd
+    out[FRICTION] = fric
+    out[STOP] = stop
+    return total
+
+
+@njit(cache=True)
+def strut_force_many(i, s, sd, drag, SP, PIN, damping, out):
+    """strut_force over arrays s, sd, drag (shape (B,)); out (5, B)."""
+    tmp = np.empty(N_OUT)
+    for b in range(s.shape[0]):
+        strut_force(i, s[b], sd[b], drag[b], SP, PIN, damping, tmp)
+        for k in range(N_OUT):
+            out[k, b] = tmp[k]
+
+
+def hydraulic_coefficient(oil_density, hydraulic_area, discharge_coefficient, orifice_area):
+    """k = rho A_h^3 / (2 (C_d A_n)^2) [N s^2/m^2] (S2)."""
+    a = np.asarray(orifice_area, dtype=float)
+    return oil_density * hydraulic_area ** 3 / (2.0 * (discharge_coefficient * a) ** 2)
+
+
+def isothermal_static_stroke(oleo, static_force: float) -> float:
+    """Stroke at which the isothermally serviced air spring carries ``static_force`` [N] (p V = const)."""
+    p0 = oleo.air_pressure_extended + oleo.atmospheric_pressure
+    p = static_force / oleo.piston_area + oleo.atmospheric_pressure
+    return float(oleo.air_volume_extended / oleo.piston_area * (1.0 - p0 / p))
+
+
+def pack_struts(struts, static_force):
+    """Per-strut parameters (SP, PIN) of ``struts`` (aircraft.Strut), built once per model.
+
+    ``static_force`` [N] (one per strut, the parked oleo loads) sets the
+    isothermal reference state of struts serviced that way and the default
+    stop stiffness.
+    """
+    ns = len(struts)
+    static_force = np.asarray(static_force, dtype=float)
+    tables = []
+    for st in struts:
+        o = st.oleo
+        pin = getattr(o, "metering_pin", None)
+        if pin:
+            xs = np.array([p[0] for p in pin], dtype=float)
+            a_c = np.array([p[1] for p in pin], dtype=float)
+            a_r = np.array([p[2] if len(p) > 2 and p[2] is not None else
+                            (o.rebound_orifice_area or p[1]) for p in pin], dtype=float)
+        else:
+            xs = np.zeros(1)
+            a_c = np.array([o.orifice_area])
+            a_r = np.array([o.rebound_orifice_area or o.orifice_area])
+        k = lambda a: hydraulic_coefficient(o.oil_density, o.hydraulic_area, o.discharge_coefficient, a)  # noqa: E731
+        tables.append((xs, k(a_c), k(a_r)))
+    n_max = max(len(t[0]) for t in tables)
+    PIN = np.zeros((ns, 3, n_max))
+    SP = np.zeros((N_PARAMS, ns))
+    for i, (st, (xs, kc, kr)) in enumerate(zip(struts, tables)):
+        o = st.oleo
+        n = len(xs)
+        PIN[i, PIN_STROKE, :n], PIN[i, PIN_K_COMPRESSION, :n], PIN[i, PIN_K_REBOUND, :n] = xs, kc, kr
+        SP[N_PIN, i] = n
+        p0 = o.air_pressure_extended + o.atmospheric_pressure
+        SP[STROKE, i], SP[AREA, i], SP[V0, i] = o.stroke, o.piston_area, o.air_volume_extended
+        SP[EXPONENT, i], SP[P_ATM, i] = o.polytropic_exponent, o.atmospheric_pressure
+        SP[MAX_AIR, i] = MAX_AIR_FRACTION * o.air_volume_extended / o.piston_area
+        if getattr(o, "servicing", "extended") == "isothermal":
+            s_ref = isothermal_static_stroke(o, static_force[i])
+            SP[S_REF, i] = s_ref
+            SP[P_REF, i] = p0 * o.air_volume_extended / (o.air_volume_extended - o.piston_area * s_ref)
+        else:
+            SP[S_REF, i], SP[P_REF, i] = 0.0, p0
+        k_stop = o.stop_stiffness if o.stop_stiffness else 50.0 * max(static_force[i], 1.0) / o.stroke
+        SP[K_STOP, i] = k_stop
+        SP[C_STOP, i] = 2.0 * STOP_DAMPING_RATIO * math.sqrt(k_stop * st.unsprung_mass)
+        SP[SEAL, i] = o.seal_friction
+        SP[MU_BEARING, i] = getattr(o, "bearing_friction_coefficient", 0.0)
+        SP[BEARING_SPACING, i] = getattr(o, "bearing_spacing_extended", 0.0)
+        SP[AXLE_BELOW_BEARING, i] = getattr(o, "axle_below_bearing_extended", 0.0)
+    return SP, PIN
