@@ -360,7 +360,7 @@ BAD_RUNWAYS = {
                          ("m.csv", 3), None, ["cannot read '0.0l' as a number", "two numbers x, z in m"]),
     "csv-backwards": ("features:", "csv: m.csv\nfeatures:", {"m.csv": "0 0\n10 0\n5 0\n3000 0\n"}, ("m.csv", 3),
                       None, ["x goes backwards"]),
-    "csv-semicolons": ("features:", "csv: m.csv\nfeatures:", {"m.csv": "0;0\n10;0\n3000;0\n"}, ("m.csv", 2),
+    "csv-semicolons": ("features:", "csv: m.csv\nfeatures:", {"m.csv": "0;0\n10;0\n3000;0\n"}, ("m.csv", 1),
                        None, ["row has 1 column, expected 2", "';' is not a separator"]),
     "csv-a-folder": ("features:", "csv: .\nfeatures:", {}, None, "csv", ["is a folder", "two-column x, z file"]),
     "csv-missing": ("features:", "csv: gone.csv\nfeatures:", {}, None, "csv", ["not found"]),

@@ -269,7 +269,7 @@ def test_extended_adds_level_ground():
 def test_runway_sides():
     flat = from_points([(0, 0), (10, 0)])
     b = superpose(flat, bump(5, 1, 0.1))
-    r = Runway(left=b, right=flat, name="t")
+    r = Runway.sided(b, flat, name="t")
     assert not r.is_uniform
     assert r.profile_for(1.5) is b and r.profile_for(-1.5) is flat and r.profile_for(0.0) is flat
     u = Runway.uniform(flat, name="u")
@@ -361,14 +361,15 @@ def test_every_expected_file_is_shipped():
 def test_shipped_file_loads_with_room_around_obstacles(path):
     r = load_runway(path)
     assert r.name == path.stem and r.title and r.description
-    for side in (r.left, r.right):
+    for side in r.profiles:
         spans = side.obstacles()
         if not spans:
             continue
-        a, b = side.extent
-        assert spans[0][0] - a >= 60.0
-        assert b - spans[-1][1] >= 150.0
         assert spans[0][0] == pytest.approx(100.0, abs=1e-9)
+        if "extent:" in r.source:  # an extent is a plotting hint: it leaves room around the obstacles
+            a, b = side.extent
+            assert spans[0][0] - a >= 60.0
+            assert b - spans[-1][1] >= 150.0
 
 
 def test_flat_file():
