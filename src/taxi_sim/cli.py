@@ -441,6 +441,7 @@ def build_parser() -> argparse.ArgumentParser:
     cli_extra.add_commands(sub)
     cli_benchmark.add_benchmark_command(sub)
     cli_sweep.add_sweep_commands(sub)
+    __import__("taxi_sim.cli_profile").cli_profile.register(sub)
     return p
 
 

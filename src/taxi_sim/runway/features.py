@@ -236,7 +236,8 @@ def random_roughness(start: float, length: float, gd0: float, *, waviness: float
     (so a seed always gives the same profile), summed by an inverse FFT onto
     ``spacing``.  The ends are blended to ``z = 0`` with raised-cosine tapers
     of ``taper`` [m] (default ``min(10 m, length / 10)``) so the feature is
-    level at 0 outside ``[start, start + length]``.
+    level at 0 outside ``[start, start + length]`` (``taper=0``: no blend, the
+    ends keep their random elevations).
 
     Parameters
     ----------
@@ -286,6 +287,6 @@ def random_roughness(start: float, length: float, gd0: float, *, waviness: float
         w[head] = 0.5 * (1.0 - np.cos(np.pi * s[head] / t))
         w[tail] = 0.5 * (1.0 - np.cos(np.pi * (span - s[tail]) / t))
         z = z * w
-    z[0] = z[-1] = 0.0
+        z[0] = z[-1] = 0.0
     return Profile(start + s, z, name=f"random roughness Gd(n0) = {gd0:g} m^3, w = {waviness:g}, "
                                       f"seed {seed}, from {start:g} m")
