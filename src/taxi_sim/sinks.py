@@ -1,17 +1,42 @@
-"""Sinks that consume a run as it goes: the MCAP file."""
+"""Sinks that consume a run as it goes: the MCAP file, written crash-safe and one run at a time.
+
+How :class:`McapSink` writes ``run.mcap``:
+
+1. :meth:`McapSink.claim` takes an exclusive lock on ``run.mcap.lock`` (``fcntl.flock``,
+   non-blocking): a second run writing the same file stops at once with an
+   :class:`~taxi_sim.errors.InputError` naming the first run's process (exit 2).
+   Under the lock, the ``.partial`` files left by killed runs of that name are
+   kept: renamed to ``run.recovered-<n>.mcap`` (never truncated), with a note.
+2. The run is written to a unique ``run.mcap.<pid>.<random>.partial`` in the same
+   folder, its chunks flushed every ``flush_seconds``, so a killed process loses
+   at most that much (``taxi_sim.read_mcap`` reads an unfinished file).
+3. When the run ends the file is finished (``run_status`` says how) and renamed:
+   to ``run.mcap`` when it succeeded, when there was no file there, or with
+   ``force``; else to ``run.failed.mcap`` / ``run.interrupted.mcap`` beside the
+   good old one.  The lock file is removed.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import json
+import os
+import re
 import time
 from pathlib import Path
 
-from .mcap_io import McapWriter
-from .outputs import DESCRIPTIONS
+from .errors import InputError
+from .outpaths import temporary_name
+
+try:
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX
+    fcntl = None
 
 
 class McapSink:
-    """Streams a run into an MCAP file (see :mod:`taxi_sim.mcap_io`).
+    """Streams a run into an MCAP file (see the module docstring).
 
     Metadata records: ``program``, ``scenario``, ``aircraft``, ``runway``,
     ``trim``; at the end ``run_status`` with the solver statistics and peaks.
@@ -26,14 +51,14 @@ class McapSink:
     force : bool
         Replace an existing file even when the run fails.
 
-    Notes
-    -----
-    The file is written as ``<path>.partial`` and renamed when the run ends
-    (so an existing file is never half-overwritten).  A run that fails or is
-    interrupted does not replace an existing file at ``path``: it goes to
-    ``<stem>.failed.mcap`` / ``<stem>.interrupted.mcap`` beside it, unless
-    ``force``.  After SIGKILL the completed chunks are in ``<path>.partial``,
-    which :func:`taxi_sim.read_mcap` reads.
+    Attributes
+    ----------
+    partial_path : Path or None
+        The file being written (``<name>.<pid>.<random>.partial``).
+    final_path : Path or None
+        Where the finished file went.
+    recovered : list of Path
+        Partial files of killed runs kept by :meth:`claim`.
     """
 
     def __init__(self, path, flush_seconds: float = 1.0, force: bool = False):
@@ -42,11 +67,60 @@ class McapSink:
         self.force = force
         self.writer = None
         self.final_path = None
+        self.partial_path = None
+        self.recovered = []
+        self._lock_fd = None
         self._last_flush = 0.0
 
+    # -- one run per output file ---------------------------------------------
+    @property
+    def lock_path(self) -> Path:
+        return self.path.with_name(self.path.name + ".lock")
+
+    def claim(self) -> list:
+        """Lock the output name for this run and keep the partials of killed runs; notes for the user.
+
+        Raises
+        ------
+        InputError
+            Another run holds the lock, or the lock file cannot be made (a
+            folder in its place, a read-only folder).
+        """
+        if self._lock_fd is not None:
+            return []
+        self._lock_fd = _lock(self.lock_path, self.path)
+        notes = []
+        for old in stale_partials(self.path):
+            kept = recovered_path(self.path)
+            try:
+                os.rename(old, kept)
+            except OSError:
+                continue
+            self.recovered.append(kept)
+            notes.append(f"{old.name}, left by a run that was killed, was kept as {kept} (unfinished; "
+                         "taxi-sim plot reads it)")
+        return notes
+
+    def release(self) -> None:
+        """Remove the lock file and drop the lock (also when the run failed)."""
+        if self._lock_fd is None:
+            return
+        with contextlib.suppress(OSError):
+            if _same_inode(self._lock_fd, self.lock_path):
+                os.unlink(self.lock_path)
+        with contextlib.suppress(OSError):
+            os.close(self._lock_fd)
+        self._lock_fd = None
+
+    # -- the sink interface ----------------------------------------------------
     def start(self, model, trim, topics, metadata):
+        from .mcap_io import McapWriter
+        from .outputs import DESCRIPTIONS
+
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.writer = McapWriter(self.path, profile="")
+        self.claim()
+        self.partial_path = temporary_name(self.path)
+        self.writer = McapWriter(self.partial_path, profile="", atomic=False)
         for topic, fields in topics.items():
             self.writer.add_topic(topic, fields, title=f"taxi-sim {topic}",
                                   descriptions={f: DESCRIPTIONS[f] for f in fields if f in DESCRIPTIONS})
@@ -63,8 +137,10 @@ class McapSink:
         self._attach(f"runway/{Path(str(rw.path)).name if rw.path else rw.name}", rw.source)
         for csv in getattr(rw, "csv_paths", ()):
             try:
-                self.writer.add_attachment(f"runway/{Path(csv).name}", Path(csv).read_bytes(), "text/csv")
-            except OSError:
+                from .fileio import read_bytes
+
+                self.writer.add_attachment(f"runway/{Path(csv).name}", read_bytes(csv, "runway CSV"), "text/csv")
+            except (InputError, OSError):
                 pass
 
     def _attach(self, name, text):
@@ -81,12 +157,14 @@ class McapSink:
 
     def finish(self, status, reason, extra):
         if self.writer is not None and not self.writer.finished:
-            self.writer.path = str(self._destination(status))
             self.writer.finish(status, reason, extra)
-            self.final_path = Path(self.writer.path)
+            final = self._destination(status)
+            os.replace(self.partial_path, final)
+            self.final_path = final
+            self.release()
 
     def abort(self, status, reason):
-        """Finish the file when the run could not start (after an error in trim, say)."""
+        """Finish the file when the run stopped outside the integrator (an OS error, trim, a signal)."""
         self.finish(status, reason, None)
 
     def _destination(self, status) -> Path:
@@ -96,13 +174,81 @@ class McapSink:
         return failed_path(self.path, status)
 
 
+def _lock(lock_path: Path, path: Path) -> int:
+    """An exclusive, non-blocking lock on ``lock_path`` (created); its descriptor."""
+    while True:
+        try:
+            fd = os.open(lock_path, os.O_RDWR | os.O_CREAT | getattr(os, "O_CLOEXEC", 0), 0o644)
+        except IsADirectoryError:
+            raise InputError(f"{lock_path.name} beside it is a folder, where taxi-sim keeps the lock of a run "
+                             "writing this file; remove it or give another output name", file=str(path)) from None
+        except OSError as exc:
+            raise InputError(f"cannot create the lock file {lock_path.name} beside it: {exc.strerror or exc}",
+                             file=str(path)) from None
+        if fcntl is None:  # pragma: no cover
+            return fd
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as exc:
+            owner = _read_owner(fd)
+            os.close(fd)
+            if exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
+                raise InputError(f"another taxi-sim run{owner} is writing this file; wait for it to finish or give "
+                                 "another --output", file=str(path)) from None
+            raise InputError(f"cannot lock {lock_path.name}: {exc.strerror or exc}", file=str(path)) from None
+        if not _same_inode(fd, lock_path):  # removed by the run that held it just before: take the new one
+            os.close(fd)
+            continue
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode())
+        return fd
+
+
+def _same_inode(fd: int, path: Path) -> bool:
+    try:
+        a, b = os.fstat(fd), os.stat(path)
+    except OSError:
+        return False
+    return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
+
+
+def _read_owner(fd: int) -> str:
+    try:
+        text = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
+    except OSError:
+        return ""
+    return f" (process {text})" if text.isdigit() else ""
+
+
+def stale_partials(path: Path) -> list:
+    """``.partial`` files of ``path`` on disk: ``<name>.partial`` (0.1) and ``<name>.<pid>.<random>.partial``."""
+    pattern = re.compile(re.escape(path.name) + r"(?:\.\d+\.[0-9a-f]+)?\.partial$")
+    try:
+        names = os.listdir(path.parent if str(path.parent) else ".")
+    except OSError:
+        return []
+    return sorted(path.with_name(n) for n in names if pattern.match(n))
+
+
+def recovered_path(path: Path) -> Path:
+    """``run.mcap`` -> the first free ``run.recovered-<n>.mcap``."""
+    n = 1
+    while True:
+        p = path.with_name(f"{path.stem}.recovered-{n}{path.suffix or '.mcap'}")
+        if not p.exists():
+            return p
+        n += 1
+
+
 def failed_path(path: Path, status: str) -> Path:
     """``run.mcap`` -> ``run.failed.mcap`` (or ``.interrupted.mcap``), kept beside a good older file."""
     return path.with_name(f"{path.stem}.{status}{path.suffix or '.mcap'}")
 
 
 def model_source(path) -> str:
+    from .fileio import read_text
+
     try:
-        return Path(path).read_text(encoding="utf-8")
-    except OSError:
+        return read_text(path, "scenario file")
+    except InputError:
         return ""

@@ -53,8 +53,21 @@ def excursion(capsys, tmp_path, runway="bump-36x3in", *extra, name="ex.csv", axl
     rc, out, err = run_cli(capsys, "excursion", TIRE, RUNWAYS / f"{runway}.yaml", "--axle-height", axle,
                            "--from", x_from, "--to", x_to, "--step", step, "--csv", csv, *extra)
     assert rc == 0, err
-    assert err == ""
+    bare = [opt for opt, value in (("--axle-height", axle), ("--from", x_from), ("--to", x_to), ("--step", step))
+            if _is_number(value)]
+    notes = err.splitlines()
+    assert len(notes) == len(bare), err  # one note per bare length, nothing else
+    for opt, line in zip(bare, notes):
+        assert line.startswith(f"taxi-sim: note: {opt} ") and "m (metres)" in line, line
     return read_csv(csv), out
+
+
+def _is_number(text) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 # --------------------------------------------------------------------------

@@ -536,7 +536,7 @@ BAD_RUN_OPTIONS = {
     "rate-wrong-dimension": (["--rate", "200 psi"], ["--rate", "is a pressure, not a frequency"]),
     "rate-unknown-unit": (["--rate", "200 Hzz"], ["--rate", "unknown unit 'Hzz'"]),
     "tire-model-typo": (["--tire-model", "sprng"], ["--tire-model", "did you mean 'spring'"]),
-    "output-a-folder": (["--output", "."], ["--output", "is a directory"]),
+    "output-a-folder": (["--output", "."], ["--output", "is a folder"]),
 }
 
 

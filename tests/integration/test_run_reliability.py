@@ -26,11 +26,18 @@ def long_scenario(tmp_path, duration="60 s"):
     return path
 
 
-def start_and_wait(argv, partial, min_bytes=200_000, timeout=60.0):
+def partials(out):
+    """The ``.partial`` files of an output name (``<name>.<pid>.<random>.partial``)."""
+    return sorted(out.parent.glob(out.name + ".*.partial"))
+
+
+def start_and_wait(argv, out, min_bytes=200_000, timeout=60.0):
+    """Start a run writing ``out`` and wait until its ``.partial`` holds ``min_bytes``."""
     proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
-        if partial.exists() and partial.stat().st_size > min_bytes:
+        found = partials(out)
+        if found and found[0].stat().st_size > min_bytes:
             return proc
         if proc.poll() is not None:
             pytest.fail(f"the run ended before it could be interrupted: {proc.communicate()}")
@@ -43,8 +50,7 @@ def start_and_wait(argv, partial, min_bytes=200_000, timeout=60.0):
                                              (signal.SIGINT, 130, "SIGINT")])
 def test_sigterm_and_sigint_finish_the_file(tmp_path, sig, code, name):
     out = tmp_path / "run.mcap"
-    proc = start_and_wait(RUN + [str(long_scenario(tmp_path)), "--output", str(out), "--quiet"],
-                          Path(str(out) + ".partial"))
+    proc = start_and_wait(RUN + [str(long_scenario(tmp_path)), "--output", str(out), "--quiet"], out)
     proc.send_signal(sig)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == code, stderr
@@ -54,18 +60,18 @@ def test_sigterm_and_sigint_finish_the_file(tmp_path, sig, code, name):
     t = run["/stations"]["t"]
     assert 0.1 < t[-1] < 60.0
     assert len(t) == int(round(t[-1] * 1000)) + 1  # every sample up to the interruption
-    assert not Path(str(out) + ".partial").exists()
+    assert not partials(out) and not Path(str(out) + ".lock").exists()
 
 
 def test_sigkill_leaves_completed_chunks_that_the_reader_recovers(tmp_path):
     out = tmp_path / "run.mcap"
-    partial = Path(str(out) + ".partial")
-    proc = start_and_wait(RUN + [str(long_scenario(tmp_path)), "--output", str(out), "--quiet"], partial,
+    proc = start_and_wait(RUN + [str(long_scenario(tmp_path)), "--output", str(out), "--quiet"], out,
                           min_bytes=400_000)
     time.sleep(0.5)
     proc.send_signal(signal.SIGKILL)
     proc.communicate(timeout=30)
     assert not out.exists()
+    (partial,) = partials(out)
     run = read_mcap(partial)
     assert run.status == "unfinished"
     t = run["/stations"]["t"]
@@ -92,10 +98,11 @@ def test_a_failed_run_does_not_replace_a_good_file(tmp_path, capsys, soft_stop_s
 
 def test_a_good_run_replaces_the_file_only_when_it_has_finished(tmp_path):
     out = tmp_path / "run.mcap"
-    out.write_bytes(b"old")
-    proc = start_and_wait(RUN + [str(long_scenario(tmp_path, "20 s")), "--output", str(out), "--quiet"],
-                          Path(str(out) + ".partial"), min_bytes=50_000)
-    assert out.read_bytes() == b"old"  # still the old file while the new one is written
+    old = b"\x89MCAP0\r\n old"  # starts as an MCAP file does (another kind would need --force)
+    out.write_bytes(old)
+    proc = start_and_wait(RUN + [str(long_scenario(tmp_path, "20 s")), "--output", str(out), "--quiet"], out,
+                          min_bytes=50_000)
+    assert out.read_bytes() == old  # still the old file while the new one is written
     proc.communicate(timeout=120)
     assert proc.returncode == 0
     assert read_mcap(out).status == "ok"

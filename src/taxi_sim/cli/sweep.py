@@ -5,11 +5,11 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from .errors import InputError
+from ..errors import InputError
 
 
-def add_sweep_commands(sub) -> None:
-    """Add the sweep sub-commands to the parser."""
+def register(sub) -> None:
+    """Add ``sweep`` and ``plot-sweep``."""
     s = sub.add_parser(
         "sweep", help="run every case of a sweep file (speeds x runways x tire models x aircraft values)",
         description="Expand a sweep file (scenarios/sweeps/*.yaml: a base scenario and the axes to vary) into "
@@ -38,11 +38,12 @@ def add_sweep_commands(sub) -> None:
     p.add_argument("--output", "-o", required=True, help="figure to write (.png, .pdf, .svg)")
     p.add_argument("--units", choices=("us", "si"), default="us", help="units of the figure (default us)")
     p.add_argument("--title", help="figure title")
+    p.add_argument("--force", action="store_true", help="replace an existing file that is not a figure")
     p.set_defaults(func=cmd_plot_sweep)
 
 
 def cmd_sweep(args) -> int:
-    from .sweep import load_sweep, run_sweep
+    from ..sweep import load_sweep, run_sweep
 
     workers = None
     if args.workers is not None:
@@ -98,11 +99,11 @@ def _clock(seconds: float) -> str:
 
 
 def cmd_plot_sweep(args) -> int:
-    from .plots.sweep import critical_table, sweep_figure
-    from .plots.timehistory import check_output
-    from .sweep import read_results
+    from ..plots.sweep import critical_table, sweep_figure
+    from ..outpaths import check_output
+    from ..sweep import read_results
 
-    out = check_output(args.output)
+    out = check_output(args.output, kind="figure", inputs=[args.results], force=args.force, option="--output")
     rows = read_results(args.results)
     sweep_figure(rows, out, units=args.units, title=args.title)
     print(critical_table(rows, units=args.units))

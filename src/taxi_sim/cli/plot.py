@@ -1,4 +1,4 @@
-"""Sub-commands that stand on the run: plot and benchmark (registered by :mod:`taxi_sim.cli`)."""
+"""``taxi-sim plot``: time histories of one or more runs read back from MCAP (registered by :mod:`taxi_sim.cli`)."""
 
 from __future__ import annotations
 
@@ -28,14 +28,8 @@ examples:
 See docs/plots.md."""
 
 
-def add_commands(sub) -> None:
-    """Add the post-processing sub-commands to the parser."""
-    add_plot_command(sub)
-
-
-# -- plot -------------------------------------------------------------------
-def add_plot_command(sub) -> None:
-    """Register ``taxi-sim plot``."""
+def register(sub) -> None:
+    """Add ``plot``."""
     p = sub.add_parser(
         "plot", help="time histories of one or more runs (MCAP files), overlaid, to PNG, PDF or SVG",
         description="Plot the time histories of one or more taxi-sim runs read back from their MCAP files, "
@@ -55,14 +49,17 @@ def add_plot_command(sub) -> None:
     p.add_argument("--label", dest="labels", action="append", metavar="TEXT",
                    help="legend label of a run, once per run in order (default: '<scenario> (<tire model>)')")
     p.add_argument("--title", help="figure title (default: scenario, runway, speed and aircraft)")
+    p.add_argument("--force", action="store_true", help="replace an existing file that is not a figure (never a run)")
     p.set_defaults(func=cmd_plot)
 
 
 def cmd_plot(args) -> int:
-    from .plots.timehistory import check_output, load_runs, plot_runs
+    from ..outpaths import check_output
+    from ..plots.timehistory import load_runs, plot_runs
 
     out = Path(args.output) if args.output else Path(f"{Path(args.runs[0]).stem}.png")
-    check_output(out)  # before reading the runs: a bad name fails at once
+    # before reading the runs: a bad name fails at once, and never over a run
+    check_output(out, kind="figure", inputs=args.runs, force=args.force, option="--output")
     runs = load_runs(args.runs)
     info = plot_runs(runs, out, signals=args.signals, units=args.units, labels=args.labels,
                      title=args.title)

@@ -6,10 +6,11 @@ import sys
 import time
 from pathlib import Path
 
-from .errors import InputError
+from ..errors import InputError
 
 
-def add_benchmark_command(sub) -> None:
+def register(sub) -> None:
+    """Add ``benchmark``."""
     b = sub.add_parser(
         "benchmark", help="the paper's 60-knot bench-mark: pneumatic vs spring CPU time over three profiles",
         description="Run the three bench-mark scenarios (4-ft x 3-in ramp, a pair of 2-ft x 2.5-in spalls, six "
@@ -29,8 +30,8 @@ def add_benchmark_command(sub) -> None:
 
 def cmd_benchmark(args) -> int:
     t_import = time.process_time()
-    from . import benchmark as bm
-    from .units import to_si
+    from .. import benchmark as bm
+    from ..units import to_si
 
     if args.repeat < 1:
         raise InputError("must be at least 1", key="--repeat")
@@ -57,8 +58,8 @@ def cmd_benchmark(args) -> int:
         bm.cpu_bar_chart(report, bar)
         figures.append(bar)
         try:
-            from .mcap_io import read_mcap
-            from .plots.timehistory import plot_runs
+            from ..mcap_io import read_mcap
+            from ..plots.timehistory import plot_runs
         except ImportError:  # pragma: no cover
             plot_runs = None
         if plot_runs is not None:

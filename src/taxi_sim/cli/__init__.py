@@ -1,0 +1,63 @@
+"""The ``taxi-sim`` command line: the parser, :func:`main` and the list of command modules.
+
+Each command group is one module of this package with ``register(sub)``, which
+adds its sub-parsers (each with ``set_defaults(func=...)``):
+
+- :mod:`.run` — ``run`` (a scenario to MCAP);
+- :mod:`.tire` — ``excursion`` and ``load-deflection`` (one tire, no aircraft);
+- :mod:`.check` — ``check`` (input files, start conditions);
+- :mod:`.plot` — ``plot`` (time histories from MCAP);
+- :mod:`.sweep` — ``sweep`` and ``plot-sweep``;
+- :mod:`.benchmark` — ``benchmark`` (the paper's bench-mark).
+
+A new command is a new module here and one name in :data:`COMMANDS`.
+:func:`main` turns every error class into an exit status and one line on
+stderr (see :mod:`.errors`): never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from .. import __version__
+from .common import Parser, prepare_argv
+from .errors import run_guarded
+
+#: The command modules, in the order of ``taxi-sim --help``.
+COMMANDS = ("run", "tire", "check", "plot", "sweep", "benchmark")
+
+DESCRIPTION = """\
+taxi-sim: aircraft taxi time-history simulation over runway roughness, with the
+pneumatic (enveloping) tire model and the point-contact spring model.
+
+Quantities on the command line may carry units ('27.5 in', '60 kn', '2 ft',
+'-40in'); a bare number is SI (m, N, Pa, m/s, s) and a bare length says so on
+stderr.  Exit status: 0 success, 1 a run that failed (its MCAP file is still
+finished and says why), 2 bad input, 130 interrupted (SIGINT), 143 (SIGTERM)."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``taxi-sim`` parser with every command module's sub-commands."""
+    p = Parser(prog="taxi-sim", description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action="version", version=f"taxi-sim {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        importlib.import_module(f"{__name__}.{name}").register(sub)
+    return p
+
+
+def main(argv=None) -> int:
+    """Run ``taxi-sim argv``; the exit status (0 ok, 1 failed run, 2 bad input, 128+N signal)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    args = parser.parse_args(prepare_argv(argv))
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    return run_guarded(args.func, args)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,158 @@
+"""``taxi-sim run``: trim, integrate, stream the time history to MCAP, print a summary."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ..errors import InputError, SimulationError
+from .common import exit_status, progress_printer, quantity, signals_as_interrupts, slow_start_notice
+from .errors import started
+
+
+def register(sub) -> None:
+    """Add ``run``."""
+    r = sub.add_parser("run", help="simulate a scenario and write its time history to MCAP",
+                       description="Trim the aircraft at the start position, integrate the taxi run with "
+                                   "the compiled Dormand-Prince RK45 stepper, stream the time history to MCAP and "
+                                   "print a summary. With output piped, a progress line goes to stderr every "
+                                   "few seconds; SIGINT and SIGTERM stop the run within a second with a "
+                                   "finished <name>.interrupted.mcap (or <name>.mcap when there was none).")
+    r.add_argument("scenario", help="scenario file (scenarios/*.yaml)")
+    r.add_argument("--output", "-o", help="MCAP file to write (default: the scenario's output.path, else "
+                                          "out/<scenario>-<tire model>.mcap); written as "
+                                          "<name>.<pid>.<random>.partial and renamed when the run ends; "
+                                          "one run at a time per output file")
+    r.add_argument("--tire-model", help="pneumatic or spring (overrides the scenario)")
+    r.add_argument("--rate", help="output sample rate, e.g. '1000 Hz'; a bare number is Hz (overrides the "
+                                  "scenario)")
+    r.add_argument("--force", action="store_true",
+                   help="replace an existing output file even if the run fails, or a file that is not an MCAP "
+                        "file (by default a failed or interrupted run goes to <name>.failed.mcap / "
+                        "<name>.interrupted.mcap and the existing file is kept); never an input file")
+    r.add_argument("--quiet", "-q", action="store_true", help="no progress, no summary")
+    r.add_argument("--units", choices=("us", "si"), default="us", help="units of the summary (default us)")
+    r.set_defaults(func=cmd_run)
+
+
+def input_paths(scenario, model=None) -> list:
+    """Every file a run reads: the scenario, aircraft, runway, tires and the runway's CSVs."""
+    paths = [scenario.path or None, scenario.aircraft, scenario.runway]
+    if model is not None:
+        paths += [w.tire.path for w in model.aircraft.wheels if getattr(w.tire, "path", None)]
+        paths += list(getattr(model.runway, "csv_paths", ()))
+    return [p for p in paths if p]
+
+
+def cmd_run(args) -> int:
+    from ..outpaths import check_output, ensure_parent
+    from ..scenario import check_tire_model, load_scenario
+    from ..simulation import build_model
+    from ..sinks import McapSink
+
+    scenario = load_scenario(args.scenario)
+    if args.tire_model:
+        scenario = scenario.with_(tire_model=check_tire_model(args.tire_model))
+    if args.rate:
+        from ..scenario import check_output_rate
+
+        rate = check_output_rate(quantity(args.rate, "frequency", "--rate"), scenario.duration)
+        scenario = scenario.with_(output_rate=rate)
+    given = args.output or scenario.output_path
+    out = Path(given) if given else Path("out") / f"{Path(args.scenario).stem}-{scenario.tire_model}.mcap"
+    option = "--output" if args.output else ("output.path" if scenario.output_path else "--output")
+    inputs = [args.scenario] + input_paths(scenario)
+    check_output(out, kind="mcap", inputs=inputs, force=args.force, option=option,
+                 create_parent=True)
+    model = build_model(scenario)  # the start checks: a run that cannot start is bad input (exit 2)
+    check_output(out, kind="mcap", inputs=inputs + input_paths(scenario, model), force=args.force, option=option,
+                 create_parent=True)
+    ensure_parent(out, option)
+    sink = McapSink(out, force=args.force)
+    for note in sink.claim():  # one run per output file; partials of killed runs kept
+        print(f"taxi-sim: note: {note}", file=sys.stderr)
+    try:
+        return _run(args, scenario, model, sink, out)
+    finally:
+        sink.release()
+
+
+def _run(args, scenario, model, sink, out) -> int:
+    from ..prints.summary import run_summary
+    from ..simulation import simulate
+
+    started(args)
+    show = None if args.quiet else progress_printer(sys.stderr)
+    notice = None if args.quiet else slow_start_notice(sys.stderr)
+    signals = None
+
+    def progress(t, duration):  # at least every 0.25 s of wall time: the safe point for signals
+        if notice is not None:
+            notice.cancel()
+        signals.check()
+        if show is not None:
+            show(t, duration)
+
+    try:
+        with signals_as_interrupts() as signals:
+            try:
+                result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
+            except SimulationError as exc:  # the run could not start (trim): bad input
+                where = _abort(sink, "failed", str(exc))
+                raise InputError(f"the run cannot start: {exc}; {where}") from None
+            except KeyboardInterrupt as exc:
+                reason = getattr(exc, "reason", "interrupted")
+                where = _abort(sink, "interrupted", reason)
+                print(f"\ntaxi-sim: {reason}; {where}", file=sys.stderr)
+                return exit_status(exc)
+            except (OSError, MemoryError, RecursionError) as exc:
+                reason = _describe(exc)
+                where = _abort(sink, "failed", reason)
+                print(f"taxi-sim: run failed: {reason}; {where}", file=sys.stderr)
+                return 1
+    finally:
+        if notice is not None:
+            notice.cancel()
+    final = sink.final_path or out
+    if result.status != "ok" and _at_start(result):
+        raise InputError(f"the run cannot start: {result.reason} (the MCAP file {final} records it)",
+                         file=scenario.path or None, key="start_x")
+    if not args.quiet:
+        print(run_summary(result, final, units=args.units))
+    if result.status != "ok":
+        kept = f"; the existing {out} was kept" if final != out else ""
+        print(f"taxi-sim: run failed: {result.reason} (the MCAP file {final} holds the run up to then{kept})",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+def _at_start(result) -> bool:
+    """The run failed at its first sample (t = 0): it never started."""
+    fault = getattr(result, "fault", None)
+    t = getattr(fault, "time", None)
+    return t is not None and t <= 0.0
+
+
+def _describe(exc: BaseException) -> str:
+    if isinstance(exc, OSError):
+        name = f"{exc.filename}: " if exc.filename else ""
+        return f"cannot write: {name}{exc.strerror or exc}"
+    if isinstance(exc, MemoryError):
+        return "ran out of memory"
+    return "recursion too deep"
+
+
+def _abort(sink, status, reason) -> str:
+    """Finish the sink's file as failed/interrupted; the words that say where the run's data is."""
+    try:
+        sink.abort(status, reason)
+    except BaseException as exc:  # noqa: BLE001 - a full disk may refuse the footer too
+        kept = sink.partial_path if sink.partial_path is not None and sink.partial_path.exists() else None
+        if kept is not None:
+            return (f"the file could not be finished ({_describe(exc) if isinstance(exc, OSError) else exc}); the "
+                    f"data written up to then is in {kept} (unfinished: taxi-sim plot reads it)")
+        return f"the file could not be finished ({exc}) and no file was written"
+    if sink.final_path is not None:
+        return f"{sink.final_path} holds the run up to then and records why"
+    return "no file was written"
