@@ -153,3 +153,7 @@ class Schema:
             default = "required" if k.required else ("-" if k.default is None else f"`{k.default}`")
             rows.append(f"| `{k.name}` | {k.describe()} | {default} | {k.doc} |")
         return "\n".join(rows)
+
+
+#: Every schema by name (``aircraft.strut``, ...): the doc-table generator and ``taxi-sim check`` read it.
+REGISTRY: dict = {}
