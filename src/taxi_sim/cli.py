@@ -441,6 +441,7 @@ def build_parser() -> argparse.ArgumentParser:
     cli_extra.add_commands(sub)
     cli_benchmark.add_benchmark_command(sub)
     cli_sweep.add_sweep_commands(sub)
+    from . import cli_modes; cli_modes.register(sub)  # noqa: E702  (gear; the lead moves it into cli/)
     return p
 
 

@@ -32,6 +32,8 @@ SI_UNITS = {
     "stiffness": "N/m",
     "damping": "N*s/m",
     "moment": "N*m",
+    "bending_stiffness": "N*m**2",
+    "mass_per_length": "kg/m",
     "dimensionless": "dimensionless",
 }
 
@@ -54,6 +56,8 @@ EXAMPLES = {
     "stiffness": "'1e7 N/m', '5.7e4 lbf/in'",
     "damping": "'1e5 N*s/m'",
     "moment": "'1e6 N*m', '7e5 lbf*ft'",
+    "bending_stiffness": "'4.0e11 lbf*in^2', '1.2e9 N*m^2'",
+    "mass_per_length": "'250 kg/m'",
     "dimensionless": "'0.02', '2 %'",
 }
 

@@ -1,0 +1,188 @@
+"""The keys of an aircraft file, each declared once (taxi_sim.schema).
+
+The loader (:mod:`taxi_sim.aircraft.loader`) reads each mapping through these
+schemas, and the key tables of docs/aircraft-format.md are generated from them
+(``<!-- schema:aircraft.NAME -->`` markers; ``python -m taxi_sim.aircraft.keys``
+rewrites them).  Rules that span keys (one of gross_weight / mass, keys that
+a ``structure`` section replaces) are in the loader.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+from ..schema import REQUIRED, Key, Schema
+from .model import POLYTROPIC_RANGE
+
+
+def _polytropic(n):
+    lo, hi = POLYTROPIC_RANGE
+    if not lo <= n <= hi:
+        return (f"{n!r} is outside {lo:.1f} to {hi:.2f}; expected a bare number from 1.0 (isothermal) to 1.4 "
+                "(adiabatic nitrogen or air), at most 5/3")
+    return None
+
+
+def _below_one(zeta):
+    if not zeta < 1:
+        return (f"{zeta!r} is not below 1: an elastic mode is an underdamped oscillation; expected a fraction of "
+                "critical damping from 0 to below 1, such as 0.02 or '2 %'")
+    return None
+
+
+def _at_most_one(c):
+    return None if c <= 1 else "must be at most 1"
+
+
+POSITION = Schema("aircraft.position", (
+    Key("x", "length", REQUIRED, "x from the datum (forward +)"),
+    Key("y", "length", "0 m", "y from the datum (left +)"),
+    Key("z", "length", None, "height (accepted, not used)"),
+    Key("description", "text", None, "free text"),
+), doc="A position `{x, y}`: the CG and each output station.")
+
+MASS = Schema("aircraft.mass", (
+    Key("gross_weight", "force", None, "weight of the whole aircraft, unsprung weights of the struts included; "
+        "one of `gross_weight`, `mass` (not with `structure`)", positive=True),
+    Key("mass", "mass", None, "the same as a mass", positive=True),
+    Key("cg", "mapping", None, "CG `{x, y}` of the airframe (the sprung mass); required without `structure`",
+        schema=POSITION),
+    Key("cg_height", "length", REQUIRED, "CG height above the ground at the static (trimmed) position",
+        positive=True),
+    Key("pitch_inertia", "inertia", None, "Iyy of the rigid airframe about the CG; required without `structure`",
+        positive=True),
+    Key("roll_inertia", "inertia", None, "Ixx of the rigid airframe about the CG; required without a "
+        "`structure` wing", positive=True),
+))
+
+AERO = Schema("aircraft.aero", (
+    Key("air_density", "density", "1.225 kg/m^3", "ρ", positive=True),
+    Key("wing_area", "area", "0 m^2", "S", nonnegative=True),
+    Key("mean_chord", "length", "0 m", "c, also the chord of stick-model wing nodes without `chord`",
+        nonnegative=True),
+    Key("lift_coefficient", "dimensionless", 0.0, "C_L at the ground-roll attitude"),
+    Key("pitching_moment_coefficient", "dimensionless", 0.0, "C_m about the CG"),
+    Key("pitch_damping_coefficient", "dimensionless", 0.0, "C_mq per radian of θ' c / (2V)"),
+    Key("lift_curve_slope", "dimensionless", None, "a [per rad] of the strip theory of the modal aerodynamic "
+        "damping (B7); default 2π AR / (AR + 2) from `wing_area` and the stick model's span", positive=True),
+))
+
+STRUT = Schema("aircraft.strut", (
+    Key("x", "length", REQUIRED, "attachment x"),
+    Key("y", "length", "0 m", "attachment y"),
+    Key("unsprung_weight", "force", None, "axle, piston, wheels, tires and brakes; one of `unsprung_weight`, "
+        "`unsprung_mass`", positive=True),
+    Key("unsprung_mass", "mass", None, "the same as a mass", positive=True),
+    Key("stroke", "length", REQUIRED, "full stroke (bottoming stop)", positive=True),
+    Key("piston_area", "area", REQUIRED, "A_a, air-spring piston area", positive=True),
+    Key("air_volume_extended", "volume", REQUIRED, "V0, gas volume fully extended", positive=True),
+    Key("air_pressure_extended", "pressure", REQUIRED, "p0, gauge, fully extended", positive=True),
+    Key("polytropic_exponent", "number", 1.3, "n of the gas in motion (S1)", check=_polytropic),
+    Key("servicing", "text", "extended", "`isothermal`: the static position from p V = const (the gas at "
+        "ambient temperature parked), polytropic in motion from there; `extended`: polytropic from full "
+        "extension (0.1)", choices=("isothermal", "extended")),
+    Key("hydraulic_area", "area", "0 m^2", "A_h, area pumping oil through the orifice", nonnegative=True),
+    Key("orifice_area", "area", None, "A_n, compression orifice (no `metering_pin`)", positive=True),
+    Key("rebound_orifice_area", "area", None, "rebound orifice; default `orifice_area`", positive=True),
+    Key("metering_pin", "list", None, "rows `[stroke, orifice area]` or `[stroke, orifice area, rebound area]`: "
+        "net orifice area against stroke, linear between rows, held beyond the ends (S2)"),
+    Key("discharge_coefficient", "dimensionless", 0.9, "C_d", positive=True, check=_at_most_one),
+    Key("oil_density", "density", "850 kg/m^3", "ρ_oil", positive=True),
+    Key("seal_friction", "force", "0 N", "Coulomb seal friction (S3)", nonnegative=True),
+    Key("bearing_friction_coefficient", "number", 0.0, "μ_b of the bearings under the drag load (S3)",
+        nonnegative=True),
+    Key("bearing_spacing_extended", "length", "0 m", "b0, upper to lower bearing, fully extended (S3)",
+        nonnegative=True),
+    Key("axle_below_bearing_extended", "length", "0 m", "L0, lower bearing to axle, fully extended (S3)",
+        nonnegative=True),
+    Key("stop_stiffness", "stiffness", None, "top-out and bottoming stops; default 50 x static load / stroke",
+        positive=True),
+    Key("description", "text", None, "free text"),
+))
+
+WHEEL = Schema("aircraft.wheel", (
+    Key("strut", "text", REQUIRED, "the strut it hangs on"),
+    Key("y_offset", "length", "0 m", "lateral position relative to the strut"),
+    Key("tire", "path", REQUIRED, "tire file, relative to the aircraft file's folder"),
+    Key("description", "text", None, "free text"),
+))
+
+MODE = Schema("aircraft.mode", (
+    Key("frequency", "frequency", REQUIRED, "natural frequency", positive=True),
+    Key("damping_ratio", "dimensionless", 0.02, "structural damping ratio", nonnegative=True, check=_below_one),
+    Key("generalized_mass", "mass", REQUIRED, "generalized mass for the shape's normalisation", positive=True),
+    Key("aero_damping_per_speed", "mass_per_length", 0.0, "modal aerodynamic damping per unit speed (B7)",
+        nonnegative=True),
+    Key("shape", "any", REQUIRED, "`{struts: {name: value}, stations: {name: value}}`: vertical displacement per "
+        "unit modal coordinate; missing names are 0"),
+    Key("description", "text", None, "free text"),
+))
+
+BEAM_FUSELAGE = Schema("aircraft.structure.fuselage", (
+    Key("nodes", "list", REQUIRED, "rows `[x, mass]` in beam order (x monotonic): every mass the fuselage "
+        "carries (structure, systems, payload, empennage, gear cylinders), lumped at the node"),
+    Key("EI", "list", REQUIRED, "bending stiffness (`'4.0e11 lbf*in^2'`), one per segment between consecutive "
+        "nodes"),
+))
+
+BEAM_WING = Schema("aircraft.structure.wing", (
+    Key("root_x", "length", REQUIRED, "x of the fuselage node the wing root sits on (B2)"),
+    Key("nodes", "list", REQUIRED, "rows `[y, mass]`, y > 0 increasing outboard of the root: wing structure, "
+        "fuel, engines; mirrored to -y"),
+    Key("EI", "list", REQUIRED, "one per segment: root (y = 0) to the first node, then between nodes"),
+    Key("chord", "list", None, "chord at each node (aerodynamic damping, B7); default `aero.mean_chord`"),
+))
+
+STRUCTURE = Schema("aircraft.structure", (
+    Key("modes", "integer", REQUIRED, "number of lowest elastic modes kept", positive=True),
+    Key("damping_ratio", "dimensionless", 0.02, "structural damping of every elastic mode", nonnegative=True,
+        check=_below_one),
+    Key("fuselage", "mapping", REQUIRED, "Euler-Bernoulli beam on the centreline, bending in x-z",
+        schema=BEAM_FUSELAGE),
+    Key("wing", "mapping", None, "semi-span beam along +y bending in y-z, mirrored to -y", schema=BEAM_WING),
+))
+
+TOP = Schema("aircraft", (
+    Key("name", "text", None, "default the file name"),
+    Key("description", "text", None, "free text"),
+    Key("mass", "any", REQUIRED, "mass properties (`aircraft.mass`)"),
+    Key("stations", "any", None, "name -> `{x, y}` output stations (names become identifiers)"),
+    Key("aero", "any", None, "taxi aerodynamics (`aircraft.aero`)"),
+    Key("struts", "any", REQUIRED, "name -> strut (`aircraft.strut`)"),
+    Key("wheels", "any", REQUIRED, "name -> wheel (`aircraft.wheel`)"),
+    Key("modes", "any", None, "name -> hand-given mode (`aircraft.mode`); not with `structure`"),
+    Key("structure", "any", None, "stick model the modes are computed from (`aircraft.structure`)"),
+))
+
+SCHEMAS = {s.name: s for s in (TOP, MASS, POSITION, AERO, STRUT, WHEEL, MODE, STRUCTURE, BEAM_FUSELAGE, BEAM_WING)}
+
+
+def register() -> None:
+    """Add the aircraft schemas to ``taxi_sim.schema.REGISTRY`` (when robust's registry exists)."""
+    from .. import schema
+
+    registry = getattr(schema, "REGISTRY", None)
+    if registry is not None:
+        registry.update(SCHEMAS)
+
+
+def rewrite_doc(path) -> bool:
+    """Regenerate the tables between ``<!-- schema:NAME -->`` and ``<!-- /schema -->``; True when changed."""
+    text = Path(path).read_text(encoding="utf-8")
+
+    def table(m):
+        return f"{m.group(1)}\n{SCHEMAS[m.group(2)].markdown()}\n{m.group(3)}"
+
+    new = re.sub(r"(<!-- schema:(aircraft[\w.]*) -->)\n.*?\n(<!-- /schema -->)", table, text, flags=re.S)
+    if new != text:
+        Path(path).write_text(new, encoding="utf-8")
+    return new != text
+
+
+register()
+
+if __name__ == "__main__":
+    doc = sys.argv[1] if len(sys.argv) > 1 else Path(__file__).resolve().parents[3] / "docs" / "aircraft-format.md"
+    print(("rewrote " if rewrite_doc(doc) else "up to date: ") + str(doc))
