@@ -441,7 +441,9 @@ def build_parser() -> argparse.ArgumentParser:
     cli_extra.add_commands(sub)
     cli_benchmark.add_benchmark_command(sub)
     cli_sweep.add_sweep_commands(sub)
-    from . import cli_modes; cli_modes.register(sub)  # noqa: E702  (gear; the lead moves it into cli/)
+    from . import cli_drop_test, cli_modes  # gear; the lead moves them into cli/
+    cli_modes.register(sub)
+    cli_drop_test.register(sub)
     return p
 
 

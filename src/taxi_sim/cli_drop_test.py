@@ -1,0 +1,80 @@
+"""The ``taxi-sim drop-test`` command: one strut dropped with its share of the weight (NACA Report 1154)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .errors import InputError
+
+
+def register(sub) -> None:
+    d = sub.add_parser(
+        "drop-test", help="drop one strut with its share of the weight: peak load, load factor, stroke efficiency",
+        description="The two-mass drop of Milwitzky & Cook (NACA Report 1154): the sprung mass is the strut's "
+                    "parked oleo load / g, the unsprung mass the strut's, wing lift = lift ratio x the strut's share "
+                    "of the weight (its parked ground load); the strut force is the run's strut law, the tires "
+                    "the aircraft's on flat ground. Reports peak strut force, load factor (peak vertical ground "
+                    "load / share of weight), stroke used, stroke efficiency (work on the strut over the "
+                    "compression stroke / (peak strut force x stroke used)) and the energy balance.",
+        epilog="example: taxi-sim drop-test aircraft/transport-400k.yaml --strut main-left-1 --sink-speed '10 ft/s'")
+    d.add_argument("aircraft", help="aircraft file (aircraft/*.yaml)")
+    d.add_argument("--strut", required=True, help="strut name")
+    d.add_argument("--sink-speed", required=True, help="vertical speed at contact, e.g. '10 ft/s'")
+    d.add_argument("--lift-ratio", default="1.0", help="wing lift / the strut's share of the weight (default 1.0)")
+    d.add_argument("--tire-model", choices=("pneumatic", "spring"), default="pneumatic")
+    d.add_argument("--json", help="write {peak_force_N, load_factor, stroke_used_m, stroke_m, stroke_efficiency, "
+                                  "energy_error} here ('-' for standard output)")
+    d.add_argument("--plot", help="write the force, stroke and force-stroke figure here")
+    d.set_defaults(func=cmd_drop_test)
+
+
+def cmd_drop_test(args) -> int:
+    import difflib
+
+    from .aircraft import load_aircraft
+    from .droptest import drop_strut, plot_drop
+    from .units import to_si
+
+    speed = to_si(args.sink_speed, "speed", key="--sink-speed")
+    if not speed > 0:
+        raise InputError("must be greater than zero", key="--sink-speed")
+    try:
+        ratio = float(args.lift_ratio)
+    except ValueError:
+        raise InputError(f"expected a number such as 1.0, got {args.lift_ratio!r}", key="--lift-ratio") from None
+    if not 0.0 <= ratio <= 1.5:
+        raise InputError(f"{ratio!r} is outside 0 to 1.5; expected wing lift / weight, 1.0 for FAR 25.473",
+                         key="--lift-ratio")
+    for path, what in ((args.json, "JSON report"), (args.plot, "figure")):
+        if path and path != "-" and not Path(path).parent.is_dir():
+            raise InputError(f"the folder {str(Path(path).parent)!r} does not exist; expected a path for the {what}",
+                             key=path)
+    ac = load_aircraft(args.aircraft)
+    names = [s.name for s in ac.struts]
+    if args.strut not in names:
+        close = difflib.get_close_matches(args.strut, names, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else f"; struts are {', '.join(names)}"
+        raise InputError(f"no strut named {args.strut!r}{hint}", key="--strut")
+    r = drop_strut(ac, args.strut, speed, ratio, args.tire_model)
+    lbf, inch = 4.4482216152605, 0.0254
+    if args.json != "-":
+        print(f"{ac.name} strut {args.strut}: drop at {speed:.3f} m/s ({speed / 0.3048:.2f} ft/s), lift ratio "
+              f"{ratio:g}, {args.tire_model} tires")
+        print(f"  share of weight     {r.share_of_weight_N / lbf:12,.0f} lbf")
+        print(f"  peak strut force    {r.peak_force_N / lbf:12,.0f} lbf  ({r.peak_force_N:,.0f} N)")
+        print(f"  load factor         {r.load_factor:12.3f}      (peak vertical ground load / share of weight)")
+        print(f"  stroke used         {r.stroke_used_m / inch:12.2f} in   of {r.stroke_m / inch:.2f} in "
+              f"({r.stroke_used_m / r.stroke_m:.1%})" + ("  BOTTOMED" if r.bottomed else ""))
+        print(f"  stroke efficiency   {r.stroke_efficiency:12.3f}")
+        print(f"  energy in {r.energy_in_J:,.0f} J = absorbed {r.energy_absorbed_J:,.0f} J + left "
+              f"{r.energy_left_J:,.0f} J; error {r.energy_error:.2e}")
+    if args.json:
+        text = json.dumps(r.report(), indent=2)
+        if args.json == "-":
+            print(text)
+        else:
+            Path(args.json).write_text(text + "\n", encoding="utf-8")
+    if args.plot:
+        plot_drop(r, args.plot, f"{ac.name} {args.strut} at {speed / 0.3048:.1f} ft/s")
+    return 0
