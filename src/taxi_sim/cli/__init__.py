@@ -8,7 +8,9 @@ adds its sub-parsers (each with ``set_defaults(func=...)``):
 - :mod:`.check` — ``check`` (input files, start conditions);
 - :mod:`.plot` — ``plot`` (time histories from MCAP);
 - :mod:`.sweep` — ``sweep`` and ``plot-sweep``;
-- :mod:`.benchmark` — ``benchmark`` (the paper's bench-mark).
+- :mod:`.benchmark` — ``benchmark`` (the paper's bench-mark);
+- :mod:`.modes` — ``modes`` (elastic modes of an aircraft);
+- :mod:`.drop_test` — ``drop-test`` (one strut dropped, NACA Report 1154).
 
 A new command is a new module here and one name in :data:`COMMANDS`.
 :func:`main` turns every error class into an exit status and one line on
@@ -26,7 +28,7 @@ from .common import Parser, prepare_argv
 from .errors import run_guarded
 
 #: The command modules, in the order of ``taxi-sim --help``.
-COMMANDS = ("run", "tire", "check", "plot", "sweep", "benchmark")
+COMMANDS = ("run", "tire", "check", "plot", "sweep", "benchmark", "modes", "drop_test")
 
 DESCRIPTION = """\
 taxi-sim: aircraft taxi time-history simulation over runway roughness, with the
