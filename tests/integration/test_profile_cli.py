@@ -46,4 +46,4 @@ def test_profile_refuses_bad_options(capsys, tmp_path):
     assert_one_line_error(rc, out, err, "--segment")
     rc, out, err = run_cli(capsys, "profile", ROOT / "runways" / "flat.yaml", "--json",
                            ROOT / "runways" / "flat.yaml")
-    assert_one_line_error(rc, out, err, "overwrite an input")
+    assert_one_line_error(rc, out, err, "--json", "expected a JSON file")

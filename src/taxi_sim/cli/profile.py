@@ -1,12 +1,12 @@
-"""``taxi-sim profile``: roughness indices of a runway's profiles (IRI per segment, straightedge), printed,
-as JSON and as a figure (registered by :func:`register`)."""
+"""``taxi-sim profile``: roughness indices of a runway's tracks (IRI per segment, straightedge), printed,
+as JSON and as a figure (registered by :mod:`taxi_sim.cli`)."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-from pathlib import Path
+import warnings
 
 EPILOG = """\
 IRI: the golden quarter car at 80 km/h over the 250-mm moving average of the profile, 11-m lead-in
@@ -37,52 +37,38 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_profile)
 
 
-def _length(text: str, option: str) -> float:
-    from .errors import InputError
-    from .units import to_si
-
-    value = to_si(text, "length", key=option, default_unit="m")
-    if not value > 0:
-        raise InputError(f"must be a length > 0, got {text!r}", key=option)
-    return value
-
-
 def cmd_profile(args) -> int:
-    from .errors import InputError
-    from .plots.timehistory import check_output
-    from .roughness import profile_report
-    from .runway import load_runway
+    from ..outpaths import check_output, write_atomically
+    from ..roughness import profile_report
+    from ..runway import load_runway
+    from .common import positive, quantity
 
-    segment = _length(args.segment, "--segment")
-    edge = _length(args.straightedge, "--straightedge")
-    runway_path = Path(args.runway)
-    outs = [Path(o) for o in (args.json, args.plot) if o and o != "-"]
-    for o in outs:
-        if o.resolve() == runway_path.resolve() or o.suffix.lower() in (".yaml", ".yml", ".csv", ".erd"):
-            raise InputError("would overwrite an input file; give a new .json / figure name", file=str(o))
+    segment = positive(quantity(args.segment, "length", "--segment"), "--segment")
+    edge = positive(quantity(args.straightedge, "length", "--straightedge"), "--straightedge")
+    inputs = [args.runway]
+    if args.json:
+        check_output(args.json, kind="json", inputs=inputs, option="--json", stdout_ok=True)
     if args.plot:
-        check_output(args.plot)
-    import warnings
-
-    with warnings.catch_warnings(record=True):
-        warnings.simplefilter("always")
-        runway = load_runway(runway_path)
+        check_output(args.plot, kind="figure", inputs=inputs, option="--plot")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # printed below, one line each
+        runway = load_runway(args.runway)
     for w in runway.warnings:
         print(f"taxi-sim: warning: {w}", file=sys.stderr)
     reports = {t.name: profile_report(t.profile, segment=segment, straightedge_length=edge) for t in runway.tracks}
-    text = _table(runway, reports)
     if args.json != "-":
-        print(text)
+        print(_table(runway, reports))
     if args.json:
         data = next(iter(reports.values())) if len(reports) == 1 else {"tracks": reports}
         body = json.dumps(data, indent=2) + "\n"
         if args.json == "-":
             sys.stdout.write(body)
         else:
-            Path(args.json).write_text(body, encoding="utf-8")
+            with write_atomically(args.json) as f:
+                f.write(body)
             print(f"wrote {args.json}")
     if args.plot:
-        from .plots.profile import plot_profile
+        from ..plots.profile import plot_profile
 
         plot_profile(runway, reports, args.plot, units=args.units)
         print(f"wrote {args.plot}")
