@@ -17,7 +17,9 @@ import pytest
 from taxi_sim import load_scenario, read_mcap, simulate
 from taxi_sim.cli import main
 from taxi_sim.mcap_io import McapWriter
-from taxi_sim.plots.timehistory import field_unit, plot_runs
+from taxi_sim.plots.labels import field_unit
+from taxi_sim.plots.runs import as_history
+from taxi_sim.plots.timehistory import plot_runs
 from taxi_sim.sinks import McapSink
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -155,19 +157,20 @@ def test_obstacle_markers_on_the_bump(runs, tmp_path):
 
 
 def test_obstacle_times_come_from_the_wheel_positions(runs):
-    from taxi_sim.plots.timehistory import _gear_wheels, _obstacle_spans
+    from taxi_sim.plots.meta import gear_wheels
+    from taxi_sim.plots.obstacles import obstacle_spans
 
-    run = read_mcap(runs["pneumatic"])
-    nose, main = _gear_wheels(run, "nose")
+    run = as_history(read_mcap(runs["pneumatic"]))
+    nose, main = gear_wheels(run, "nose")
     assert set(nose) == {"nose-l", "nose-r"} and set(main) == {"main-left-o", "main-left-i",
                                                                 "main-right-i", "main-right-o"}
     x0, x1 = json.loads(run.metadata["runway"]["obstacles_m"])[0]
     v = json.loads(run.metadata["scenario"]["speed_mps"])
-    (t0, t1), = _obstacle_spans(run, nose)
+    (t0, t1), = obstacle_spans(run, nose)
     x_nose0 = run["/wheel/nose-l"]["x_m"][0]
     assert t0 == pytest.approx((x0 - x_nose0) / v, abs=1e-6)
     assert t1 == pytest.approx((x1 - x_nose0) / v, abs=1e-6)
-    (m0, _), = _obstacle_spans(run, main)
+    (m0, _), = obstacle_spans(run, main)
     x_main0 = run["/wheel/main-left-o"]["x_m"][0]
     assert m0 == pytest.approx((x0 - x_main0) / v, abs=1e-6)
 
@@ -232,10 +235,10 @@ def test_unfinished_run_is_plotted_with_its_status(runs, tmp_path, capsys):
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(data[: int(len(data) * 0.8)])
     run = read_mcap(cut)
-    assert run.status == "unfinished" and run.topics
+    assert run.status in ("unfinished", "incomplete") and run.topics  # 0.1 reader, TimeHistory reader
     out = tmp_path / "cut.png"
     info = plot_runs([run], out)
-    assert "UNFINISHED" in info["title"] and magic_ok(out)
+    assert "INCOMPLETE" in info["title"] and magic_ok(out)
     assert "run stopped" in info["legend"]
     rc, text, err = cli(capsys, "plot", cut, runs["spring"], "-o", tmp_path / "cut2.png")
     assert rc == 0, err
@@ -252,6 +255,8 @@ def test_failed_run_is_plotted_with_its_status(tmp_path):
         for name, load in (("nose", 1e5), ("main", 4e5)):
             w.write_many(f"/strut/{name}", t, {"vertical_load_N": load * (1 + 0.1 * t),
                                                "drag_load_N": 0 * t, "stroke_m": 0.3 + 0 * t})
+        # which strut is the nose comes from the metadata, never from the names
+        w.add_metadata("aircraft", {"nose_strut": json.dumps("nose"), "struts": json.dumps(["nose", "main"])})
         w.finish("failed", "t = 0.300000 s, nose: non-finite state")
     info = plot_runs([read_mcap(path)], tmp_path / "failed.svg")
     assert "FAILED" in info["title"] and "non-finite" in info["title"]
