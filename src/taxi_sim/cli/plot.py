@@ -25,6 +25,10 @@ examples:
   taxi-sim plot p.mcap --units si -o spalls-pair-si.pdf
   taxi-sim plot p.mcap s.mcap --signals '/strut/*.vertical_load_N' '/stations.*' -o loads.svg
 
+along the runway (--along-runway): the same runs against runway station, with the
+criterion band, the stretches exceeding it shaded and the runway profile underneath:
+  taxi-sim plot p.mcap --along-runway -o along.png
+
 See docs/plots.md."""
 
 
@@ -50,6 +54,9 @@ def register(sub) -> None:
                    help="legend label of a run, once per run in order (default: '<scenario> (<tire model>)')")
     p.add_argument("--title", help="figure title (default: scenario, runway, speed and aircraft)")
     p.add_argument("--force", action="store_true", help="replace an existing file that is not a figure (never a run)")
+    p.add_argument("--along-runway", action="store_true",
+                   help="against runway station instead of time: pilot and CG acceleration with the criterion "
+                        "band and the exceedances shaded, nose and main gear loads, the profile underneath")
     p.set_defaults(func=cmd_plot)
 
 
@@ -61,6 +68,17 @@ def cmd_plot(args) -> int:
     # before reading the runs: a bad name fails at once, and never over a run
     check_output(out, kind="figure", inputs=args.runs, force=args.force, option="--output")
     runs = load_runs(args.runs)
+    if args.along_runway:
+        if args.signals:
+            from ..errors import InputError
+
+            raise InputError("--signals draws against time; leave it out with --along-runway", key="--signals")
+        from ..plots.along import plot_along
+
+        info = plot_along(runs, out, units=args.units, labels=args.labels, title=args.title)
+        print(f"wrote {info['path']} (along the runway, {info['lines']} lines, {info['exceedances']} "
+              f"exceedance{'s' if info['exceedances'] != 1 else ''} shaded, criterion {info['criterion_g']:g} g)")
+        return 0
     info = plot_runs(runs, out, signals=args.signals, units=args.units, labels=args.labels,
                      title=args.title)
     print(f"wrote {info['path']} ({len(info['panels'])} panels, {info['lines']} lines, "
