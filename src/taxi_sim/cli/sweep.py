@@ -39,6 +39,8 @@ def register(sub) -> None:
     p.add_argument("--units", choices=("us", "si"), default="us", help="units of the figure (default us)")
     p.add_argument("--title", help="figure title")
     p.add_argument("--force", action="store_true", help="replace an existing file that is not a figure")
+    p.add_argument("--map", metavar="FILE", help="also draw the speed x station heat map of pilot and CG peak "
+                                                "acceleration (from the case records' envelopes) to this figure")
     p.set_defaults(func=cmd_plot_sweep)
 
 
@@ -105,7 +107,14 @@ def cmd_plot_sweep(args) -> int:
 
     out = check_output(args.output, kind="figure", inputs=[args.results], force=args.force, option="--output")
     rows = read_results(args.results)
+    heat = check_output(args.map, kind="figure", inputs=[args.results, out], force=args.force, option="--map") \
+        if args.map else None
     sweep_figure(rows, out, units=args.units, title=args.title)
     print(critical_table(rows, units=args.units))
     print(f"wrote {out}")
+    if heat is not None:
+        from ..plots.sweepmap import station_speed_map
+
+        station_speed_map(rows, Path(args.results).parent / "cases", heat, units=args.units)
+        print(f"wrote {heat}")
     return 0
