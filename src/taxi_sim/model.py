@@ -115,6 +115,9 @@ class AircraftModel:
     # ------------------------------------------------------------------
     def _profile_groups(self, runway):
         """Wheels grouped by the profile under them: [(wheel indices, px, pz, tire set)]."""
+        if len(runway.profiles) > 2:  # runway workstream guard until the per-wheel packing of profile_for
+            raise InputError(f"runway {runway.name!r} has {len(runway.profiles)} track profiles; this model "
+                             "packs at most two (left and right)", file=str(runway.path or "") or None)
         self.profile_arrays = {"left": simplified(runway.left.padded_x, runway.left.padded_z)}
         self.profile_arrays["right"] = self.profile_arrays["left"] if runway.is_uniform else \
             simplified(runway.right.padded_x, runway.right.padded_z)

@@ -307,6 +307,7 @@ def test_csv_matches_points_form(tmp_path, csv_text):
     assert a.csv_paths == (tmp_path / "p.csv",)
 
 
+@pytest.mark.filterwarnings("ignore::taxi_sim.runway.ProfileWarning")  # white noise: no long waves
 def test_large_csv_loads(tmp_path):
     x = np.arange(40000) * 0.05
     z = 0.01 * np.sin(x)
