@@ -49,9 +49,9 @@ def test_iri_of_a_sinusoid_matches_the_quarter_car_frequency_response(wavelength
     r = iri(x, z, segment=200.0, dx=dx)
     want = expected_iri(amplitude, wavelength, dx)
     # after the start transient (gone within ~500 m) every whole segment is in the steady state
-    steady = [s["iri_m_per_km"] for s in r.segments if s["start_m"] >= 600.0]
-    np.testing.assert_allclose(steady, want, rtol=2e-3)
-    assert r.iri_m_per_km == pytest.approx(want, rel=0.03)
+    steady = [s["iri_m_per_km"] for s in r.segments if s["start_m"] >= 600.0 and s["end_m"] <= 1800.0]
+    np.testing.assert_allclose(steady, want, rtol=5e-4)
+    assert r.iri_m_per_km == pytest.approx(want, rel=5e-3)  # the start transient is in it
 
 
 def test_iri_speed_and_golden_car_figures():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -54,3 +55,28 @@ def test_no_envelope_is_one_input_error(tmp_path):
     with pytest.raises(InputError, match="envelope"):
         station_speed_map([{"case_id": "a", "status": "ok", "speed_mps": 1.0}], tmp_path / "cases",
                           tmp_path / "m.png")
+
+
+def test_plot_sweep_map_from_a_real_sweep(tmp_path, capsys):
+    """The --map option end to end; the envelopes are added to the records here when the run does not
+    record them yet (RunResult.envelope, physics and mcap workstreams)."""
+    from taxi_sim.cli import main
+
+    base = Path(__file__).resolve().parents[2] / "tests" / "data" / "scenario-bump.yaml"
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(f"base: {base.as_posix()}\naxes:\n  speed: ['50 kn', '70 kn']\nstart_x: 98 m\n"
+                     "duration: 0.2 s\noutput: {rate: 100 Hz}\n", encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["sweep", str(sweep), "--out", str(out), "--workers", "1"]) == 0
+    for k, rec_path in enumerate(sorted((out / "cases").glob("*.json"))):
+        rec = json.loads(rec_path.read_text())
+        if "envelope" not in rec:
+            rec["envelope"] = {s: {"x_m": [95.0, 100.0, 105.0], "peak_g": [0.1 * (k + 1), 0.5 * (k + 1)]}
+                               for s in ("pilot", "cg")}
+            rec_path.write_text(json.dumps(rec))
+    capsys.readouterr()
+    rc = main(["plot-sweep", str(out / "results.csv"), "-o", str(tmp_path / "v.png"), "--map",
+               str(tmp_path / "map.png")])
+    text = capsys.readouterr().out
+    assert rc == 0 and f"wrote {tmp_path / 'map.png'}" in text
+    assert (tmp_path / "map.png").stat().st_size > 1000
