@@ -279,17 +279,13 @@ def load_scenario(path) -> Scenario:
 
 
 def _check_output_path(p: Path, out) -> None:
-    if p.is_dir():
-        raise out.error("path", f"{str(p)!r} is a folder; expected an MCAP file name such as 'out/run.mcap'")
-    if p.suffix.lower() != ".mcap":
-        raise out.error("path", f"{str(p)!r} does not end in .mcap; expected an MCAP file name such as "
-                                "'out/run.mcap'")
-    for parent in p.parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise out.error("path", f"{str(parent)!r} is a file, so {str(p)!r} cannot be created; expected an "
-                                        "MCAP file name in a folder")
-            break
+    """The scenario's ``output.path``: the form of an MCAP output name (:func:`taxi_sim.outpaths.check_output`)."""
+    from .outpaths import check_output
+
+    try:
+        check_output(p, kind="mcap", inputs=[out.file], force=True, create_parent=True)
+    except InputError as exc:
+        raise out.error("path", f"{str(p)!r} {exc.reason}") from None
 
 
 def _not_a_tire_model(value) -> str:

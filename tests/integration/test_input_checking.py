@@ -430,9 +430,9 @@ BAD_SCENARIOS = {
     "output-path-a-folder": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: .}", "output.path",
                              ["is a folder", "MCAP file name"]),
     "output-path-not-mcap": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: run.csv}", "output.path",
-                             ["does not end in .mcap", "'out/run.mcap'"]),
+                             ["extension '.csv'", "ending in .mcap"]),
     "output-path-under-a-file": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: runway.yaml/x.mcap}",
-                                 "output.path", ["is a file", "cannot be created"]),
+                                 "output.path", ["is a file", "not a folder"]),
 }
 
 
