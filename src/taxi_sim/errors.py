@@ -2,6 +2,20 @@
 
 from __future__ import annotations
 
+import reprlib
+
+_SHORT = reprlib.Repr()
+_SHORT.maxstring, _SHORT.maxother, _SHORT.maxlevel = 60, 60, 3
+_SHORT.maxlist = _SHORT.maxdict = _SHORT.maxtuple = _SHORT.maxset = 6
+
+
+def short(value) -> str:
+    """A repr for a message: at most about 60 characters per item, looking at a bounded part of ``value``.
+
+    Never walks a whole structure (an alias graph, a 9 KB CSV read as text).
+    """
+    return _SHORT.repr(value)
+
 
 class TaxiSimError(Exception):
     """Base class of every error taxi-sim raises on purpose."""

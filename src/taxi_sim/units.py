@@ -11,7 +11,7 @@ import math
 import re
 from functools import lru_cache
 
-from .errors import InputError
+from .errors import InputError, short
 
 #: Physical kinds and their SI unit (the unit every value is converted to).
 SI_UNITS = {
@@ -107,16 +107,16 @@ def to_si(value, kind: str, *, file=None, key=None, line=None, default_unit: str
     if kind not in SI_UNITS:
         raise ValueError(f"unknown kind {kind!r}")
     if isinstance(value, bool) or value is None or isinstance(value, (list, dict)):
-        raise _bad(f"got {value!r}, not a quantity", kind, file, key, line)
+        raise _bad(f"got {short(value)}, not a quantity", kind, file, key, line)
     if isinstance(value, (int, float)):
         number, unit_text = float(value), None
     else:
         match = _QUANTITY.match(str(value))
         if match is None:
-            raise _bad(f"cannot read {value!r} as a number followed by a unit", kind, file, key, line)
+            raise _bad(f"cannot read {short(value)} as a number followed by a unit", kind, file, key, line)
         number, unit_text = float(match.group(1)), match.group(2).strip() or None
     if not math.isfinite(number):
-        raise _bad(f"got {value!r}, which is not finite", kind, file, key, line)
+        raise _bad(f"got {short(value)}, which is not finite", kind, file, key, line)
     unit_text = unit_text or default_unit
     if unit_text is None:
         return number
@@ -128,7 +128,7 @@ def to_si(value, kind: str, *, file=None, key=None, line=None, default_unit: str
         magnitude = registry().Quantity(number, unit).to(target).magnitude
     except pint.errors.DimensionalityError:
         hint = " (lb is a mass: write lbf for a force)" if kind == "force" and unit_text.strip() == "lb" else ""
-        raise _bad(f"{value!r} is {_article(_dimension_name(unit))}, not {_article(kind.replace('_', ' '))}{hint}",
+        raise _bad(f"{short(value)} is {_article(_dimension_name(unit))}, not {_article(kind.replace('_', ' '))}{hint}",
                    kind, file, key, line) from None
     return float(magnitude)
 
@@ -144,9 +144,9 @@ def _parse_unit(text, value, kind, file, key, line):
     except Exception as exc:  # noqa: BLE001 - pint raises many kinds for a bad unit
         import pint
 
-        what = f"unknown unit {text!r}" if isinstance(exc, pint.errors.UndefinedUnitError) \
-            else f"{text!r} is not a unit"
-        raise _bad(f"cannot read {value!r} ({what})", kind, file, key, line) from None
+        what = f"unknown unit {short(text)}" if isinstance(exc, pint.errors.UndefinedUnitError) \
+            else f"{short(text)} is not a unit"
+        raise _bad(f"cannot read {short(value)} ({what})", kind, file, key, line) from None
 
 
 def _dimension_name(unit) -> str:

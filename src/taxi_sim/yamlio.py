@@ -3,6 +3,13 @@
 Every input file kind (runway, tire, aircraft, scenario) is read through
 :class:`Section`, so that every error names the file, the key path and the
 YAML line, and says what is accepted.
+
+Hostile files are refused before they hang or exhaust the reader: the file
+is read through :func:`taxi_sim.fileio.read_text` (regular files, bounded
+size), mappings and lists may nest at most :data:`MAX_DEPTH` levels, and
+aliases may add at most :data:`MAX_ALIAS_EXPANSION` values to the document
+("billion laughs").  Messages quote values through :func:`short`, which never
+walks a whole structure.
 """
 
 from __future__ import annotations
@@ -14,8 +21,15 @@ from pathlib import Path
 
 import yaml
 
-from .errors import InputError
+from .errors import InputError, short
+from .fileio import read_text
 from .units import to_si
+
+#: Deepest nesting of mappings and lists in an input file (real files nest 4-5 levels).
+MAX_DEPTH = 64
+#: Most values that aliases (``*name``) may add to a document; merge keys of real files add tens.
+MAX_ALIAS_EXPANSION = 100_000
+
 
 _MISSING = object()
 
@@ -38,7 +52,41 @@ class LineList(list):
 
 
 class _Loader(yaml.SafeLoader):
-    pass
+    """PyYAML's safe loader, with lines kept, a nesting limit and an alias-expansion limit."""
+
+    def __init__(self, text, source_path=None):
+        self.source_path = source_path
+        self.duplicate = None
+        self._depth = 0
+        self._sizes = {}
+        self._expanded = 0
+        super().__init__(text)
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.events.AliasEvent):
+            mark = self.peek_event().start_mark
+            node = super().compose_node(parent, index)
+            self._expanded += self._sizes.get(id(node), 1)
+            if self._expanded > MAX_ALIAS_EXPANSION:
+                raise InputError(f"aliases (*name) expand to more than {MAX_ALIAS_EXPANSION:,} values; expected "
+                                 "a file that uses aliases sparingly (an alias bomb is refused)",
+                                 file=self.source_path, line=mark.line + 1)
+            return node
+        self._depth += 1
+        if self._depth > MAX_DEPTH:
+            mark = self.peek_event().start_mark
+            raise InputError(f"mappings and lists nested more than {MAX_DEPTH} levels deep; expected an input "
+                             "file (they nest a few levels)", file=self.source_path, line=mark.line + 1)
+        try:
+            node = super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+        if isinstance(node, yaml.SequenceNode):
+            self._sizes[id(node)] = 1 + sum(self._sizes.get(id(c), 1) for c in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            self._sizes[id(node)] = 1 + sum(self._sizes.get(id(k), 1) + self._sizes.get(id(v), 1)
+                                            for k, v in node.value)
+        return node
 
 
 def _construct_mapping(loader, node):
@@ -51,7 +99,7 @@ def _construct_mapping(loader, node):
     for index, (key_node, value_node) in enumerate(node.value):
         key = loader.construct_object(key_node, deep=True)
         if not isinstance(key, (str, int, float, bool)):
-            raise InputError(f"a mapping key must be a plain name, got {key!r}",
+            raise InputError(f"a mapping key must be a plain name, got {short(key)}",
                              file=getattr(loader, "source_path", None), line=key_node.start_mark.line + 1)
         key = str(key)
         if index < merged and key in result:
@@ -101,18 +149,14 @@ def load_yaml(path, what: str = "file") -> "Section":
         level that is not a mapping.
     """
     path = Path(path)
+    text = read_text(path, f"{what} (YAML)")
+    if "\0" in text:
+        line = text[:text.index("\0")].count("\n") + 1
+        raise InputError(f"holds a NUL character; expected {_article(what)} {what} (YAML text)", file=str(path),
+                         line=line)
+    loader = None
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{what} not found", file=str(path)) from None
-    except IsADirectoryError:
-        raise InputError(f"is a directory, expected {_article(what)} {what} (YAML)", file=str(path)) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read {what}: {exc}", file=str(path)) from None
-    loader = _Loader(text)
-    loader.source_path = str(path)
-    loader.duplicate = None
-    try:
+        loader = _Loader(text, str(path))
         data = loader.get_single_data()
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -123,10 +167,15 @@ def load_yaml(path, what: str = "file") -> "Section":
             problem = f"{problem} ({exc.context} that starts at line {start})"
             line = start if "quoted" in exc.context else line
         raise InputError(f"YAML syntax error: {problem}", file=str(path), line=line) from None
+    except yaml.reader.ReaderError as exc:
+        line = text[:exc.position].count("\n") + 1
+        raise InputError(f"YAML cannot hold the character #x{exc.character:04x}; expected {_article(what)} {what} "
+                         "(YAML text)", file=str(path), line=line) from None
     except yaml.YAMLError as exc:
-        raise InputError(f"YAML error: {exc}", file=str(path)) from None
+        raise InputError(f"YAML error: {' '.join(str(exc).split())[:200]}", file=str(path)) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     if loader.duplicate is not None:
         _raise_duplicate(data, loader.duplicate, str(path))
     if not isinstance(data, LineDict):
@@ -139,18 +188,27 @@ def _article(word: str) -> str:
     return "an" if word[:1].lower() in "aeiou" else "a"
 
 
-def _find_path(node, target, path=""):
-    """Dotted key path (as :meth:`Section.keypath` writes it) of the mapping ``target`` inside ``node``."""
+def _find_path(node, target, path="", seen=None):
+    """Dotted key path (as :meth:`Section.keypath` writes it) of the mapping ``target`` inside ``node``.
+
+    Each mapping or list is visited once (aliases share them), so the walk is
+    bounded by the size of the file, not of its expansion.
+    """
     if node is target:
         return path
+    seen = set() if seen is None else seen
+    if isinstance(node, (dict, list)):
+        if id(node) in seen:
+            return None
+        seen.add(id(node))
     if isinstance(node, dict):
         for key, value in node.items():
-            found = _find_path(value, target, f"{path}.{key}" if path else str(key))
+            found = _find_path(value, target, f"{path}.{key}" if path else str(key), seen)
             if found is not None:
                 return found
     elif isinstance(node, list):
         for i, value in enumerate(node):
-            found = _find_path(value, target, f"{path}[{i}]")
+            found = _find_path(value, target, f"{path}[{i}]", seen)
             if found is not None:
                 return found
     return None
@@ -180,10 +238,10 @@ def _type_name(value) -> str:
     if isinstance(value, list):
         return "a list"
     if isinstance(value, str):
-        return f"the text {value!r}"
+        return f"the text {short(value)}"
     if value is None:
         return "nothing"
-    return repr(value)
+    return short(value)
 
 
 class Section:
@@ -234,7 +292,7 @@ class Section:
             if key not in allowed:
                 close = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
                 hint = f"; did you mean {close[0]!r}?" if close else f"; accepted keys: {', '.join(allowed)}"
-                raise self.error(key, f"unknown key {key!r}{hint}")
+                raise self.error(key, f"unknown key {short(key)}{hint}")
         for key in required:
             if key not in self.data:
                 raise self.error(None, f"missing key {key!r}")
@@ -298,9 +356,9 @@ class Section:
             value = to_si(self.raw(key), kind, file=self.file, key=self.keypath(key), line=self.line(key),
                           default_unit=default_unit)
         if positive and not value > 0:
-            raise self.error(key, f"must be greater than zero, got {self.data.get(key, default)!r}")
+            raise self.error(key, f"must be greater than zero, got {short(self.data.get(key, default))}")
         if nonnegative and value < 0:
-            raise self.error(key, f"must not be negative, got {self.data.get(key, default)!r}")
+            raise self.error(key, f"must not be negative, got {short(self.data.get(key, default))}")
         return value
 
     def number(self, key, default=_MISSING, *, positive=False, nonnegative=False, integer=False):
@@ -313,13 +371,13 @@ class Section:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.error(key, f"expected a number, got {_type_name(value)}")
         if not math.isfinite(value):
-            raise self.error(key, f"expected a finite number, got {value!r}")
+            raise self.error(key, f"expected a finite number, got {short(value)}")
         if integer and int(value) != value:
-            raise self.error(key, f"expected a whole number, got {value!r}")
+            raise self.error(key, f"expected a whole number, got {short(value)}")
         if positive and not value > 0:
-            raise self.error(key, f"must be greater than zero, got {value!r}")
+            raise self.error(key, f"must be greater than zero, got {short(value)}")
         if nonnegative and value < 0:
-            raise self.error(key, f"must not be negative, got {value!r}")
+            raise self.error(key, f"must not be negative, got {short(value)}")
         return int(value) if integer else float(value)
 
     def string(self, key, default=_MISSING, choices=None) -> str:
@@ -331,7 +389,7 @@ class Section:
         if choices is not None and value not in choices:
             close = difflib.get_close_matches(value, list(choices), n=1, cutoff=0.6)
             hint = f"; did you mean {close[0]!r}?" if close else ""
-            raise self.error(key, f"{value!r} is not one of {', '.join(map(repr, choices))}{hint}")
+            raise self.error(key, f"{short(value)} is not one of {', '.join(map(repr, choices))}{hint}")
         return value
 
     def boolean(self, key, default=_MISSING) -> bool:
