@@ -1,4 +1,10 @@
-"""Scenario files (``scenarios/*.yaml``): what to run."""
+"""Scenario files (``scenarios/*.yaml``): what to run.
+
+The keys are declared once in :data:`SCHEMA` (with :data:`OUTPUT` and
+:data:`SOLVER`), which the loader reads, the docs' table is generated from and
+``taxi-sim check`` uses.  What only the built model can tell (a wheel against
+a wall at t = 0, an aircraft that would fly) is in :mod:`taxi_sim.startcheck`.
+"""
 
 from __future__ import annotations
 
@@ -12,6 +18,8 @@ from types import SimpleNamespace
 import numpy as np
 
 from .errors import InputError
+from .fileio import read_text
+from .schema import REQUIRED, Key, Schema, register
 from .yamlio import load_yaml
 
 TIRE_MODELS = ("pneumatic", "spring")
@@ -37,9 +45,65 @@ MIN_RTOL = 100 * float(np.finfo(float).eps)
 #: Loosest relative tolerance (exclusive).
 MAX_RTOL = 0.1
 
-_TOP = ("name", "description", "aircraft", "runway", "speed", "start_x", "duration", "tire_model", "output",
-        "solver")
-_REQUIRED = ("aircraft", "runway", "speed", "start_x", "duration")
+def _input_file(what):
+    def check(p):
+        if not p.exists():
+            return (f"file {str(p)!r} does not exist; expected a path to the {what} file, relative to the scenario "
+                    "file's folder")
+        if p.is_dir():
+            return (f"{str(p)!r} is a folder; expected a path to the {what} file (YAML), relative to the scenario "
+                    "file's folder")
+        return None
+    return check
+
+
+def _max_step(value):
+    if value < MIN_MAX_STEP:
+        return (f"{value:g} s is below {MIN_MAX_STEP:g} s, the floor of the solver's own step bound: the run would "
+                "take millions of steps per second simulated; expected a time such as '1 ms', or leave it out "
+                "(bounded from the profile)")
+    return None
+
+
+#: Ranges of the scenario's values [SI] and why (the messages and docs/scenario-format.md say them).
+SPEED_RANGE = (0.1, 150.0)          # m/s: 0.2 kn (a crawl) to 290 kn (past any rotation speed)
+START_X_RANGE = (-1.0e5, 1.0e5)     # m: 100 km either way of the runway's datum
+DURATION_RANGE = (1.0e-3, 3600.0)   # s: a millisecond to an hour of taxiing
+ATOL_RANGE = (1.0e-14, 1.0e-3)      # states in m, m/s, rad: round-off of metre-sized states to a millimetre
+
+OUTPUT = Schema("scenario.output", (
+    Key("path", "path", None, "the MCAP file (relative to the scenario file); `taxi-sim run --output` overrides "
+        "it; default `out/<scenario>-<tire model>.mcap` from the working folder"),
+    Key("rate", "frequency", f"{DEFAULT_RATE:g} Hz", "output samples per second, from the solver's dense "
+        f"output; at most {MAX_OUTPUT_RATE:g} Hz and {MAX_SAMPLES:,} samples", positive=True),
+), doc="Where the time history goes and how densely it is sampled.")
+
+SOLVER = Schema("scenario.solver", (
+    Key("rtol", "number", DEFAULT_RTOL, f"RK45 relative tolerance, {MIN_RTOL:.2g} (100 x machine epsilon) to "
+        f"below {MAX_RTOL:g}"),
+    Key("atol", "number", DEFAULT_ATOL, "RK45 absolute tolerance (states in m, rad, m/s, rad/s)",
+        positive=True, range=ATOL_RANGE, why="round-off of metre-sized states to a millimetre"),
+    Key("max_step", "time", None, "an upper bound on the step (at least 1 µs); the run always bounds it further "
+        "so that no feature shorter than the footprint can be stepped over", positive=True, check=_max_step),
+), doc="Integrator settings.")
+
+SCHEMA = Schema("scenario", (
+    Key("name", "text", None, "shown in summaries and metadata; default the file name"),
+    Key("description", "text", None, "free text"),
+    Key("aircraft", "path", REQUIRED, "aircraft file (`aircraft/*.yaml`)", check=_input_file("aircraft")),
+    Key("runway", "path", REQUIRED, "runway file (`runways/*.yaml`)", check=_input_file("runway")),
+    Key("speed", "speed", REQUIRED, "forward speed, held constant (`'60 kn'`)", positive=True, range=SPEED_RANGE,
+        why="0.2 kn, a crawl, to 290 kn, past any rotation speed"),
+    Key("start_x", "length", REQUIRED, "runway x of the nose-gear axle at t = 0", range=START_X_RANGE,
+        why="100 km either way of the runway's datum"),
+    Key("duration", "time", REQUIRED, "simulated time (`'2 s'`)", positive=True, range=DURATION_RANGE,
+        why="a millisecond to an hour of taxiing"),
+    Key("tire_model", "text", "pneumatic", "`taxi-sim run --tire-model` overrides it", choices=TIRE_MODELS),
+    Key("output", "mapping", None, "`path`, `rate` (`scenario.output`)", schema=OUTPUT),
+    Key("solver", "mapping", None, "`rtol`, `atol`, `max_step` (`scenario.solver`)", schema=SOLVER),
+), doc="A scenario: which aircraft over which runway, how fast, from where, for how long.")
+
+register(SCHEMA, OUTPUT, SOLVER)
 
 #: Scenario attribute -> key path in a scenario file (for messages).
 FIELD_KEYS = {"speed": "speed", "start_x": "start_x", "duration": "duration", "tire_model": "tire_model",
@@ -164,6 +228,13 @@ def _check_values(sc: Scenario, fail) -> None:
             raise fail(attr, f"must be finite and greater than zero, got {value!r} (SI)")
     if not _finite(sc.start_x):
         raise fail("start_x", f"must be a finite length, got {sc.start_x!r}")
+    for attr in ("speed", "start_x", "duration"):
+        reason = SCHEMA.key(attr).refuse(getattr(sc, attr))
+        if reason:
+            raise fail(attr, reason)
+    reason = SOLVER.key("atol").refuse(sc.atol) if _finite(sc.atol) else None
+    if reason:
+        raise fail("atol", reason)
     if sc.tire_model not in TIRE_MODELS:
         raise fail("tire_model", _not_a_tire_model(sc.tire_model))
     check_output_rate(sc.output_rate, sc.duration, lambda reason: fail("output_rate", reason))
@@ -193,89 +264,58 @@ def check_tolerances(rtol, atol, fail) -> None:
 
 
 def load_scenario(path) -> Scenario:
-    """Read a scenario file; paths inside are relative to it.
+    """Read a scenario file (:data:`SCHEMA`); paths inside are relative to it.
 
     Raises
     ------
     InputError
-        Unknown or missing keys, bad units, a non-positive speed or duration,
-        an output rate the run cannot sample (see :func:`check_output_rate`),
-        tolerances or a max_step out of range, a missing aircraft or runway
-        file, an output path that cannot be a file, a tire model that is
-        neither 'pneumatic' nor 'spring'.
+        Unknown or missing keys, bad units, a value outside its range (speed,
+        start_x, duration, atol: the range in the message), an output rate the
+        run cannot sample (see :func:`check_output_rate`), tolerances or a
+        max_step out of range, a missing aircraft or runway file, an output
+        path that cannot be an MCAP file, a tire model that is neither
+        'pneumatic' nor 'spring'.
     """
     sec = load_yaml(path, "scenario file")
-    sec.check_keys(_TOP, _REQUIRED)
-    lines = {}
-
-    def note(section, key):
-        lines[section.keypath(key)] = section.line(key)
-
-    for key in _TOP:
-        if key in sec:
-            note(sec, key)
-    for key in ("aircraft", "runway"):
-        p = sec.path_value(key)
-        if not p.exists():
-            raise sec.error(key, f"file {str(p)!r} does not exist; expected a path to the {key} file, relative "
-                                 "to the scenario file's folder")
-        if p.is_dir():
-            raise sec.error(key, f"{str(p)!r} is a folder; expected a path to the {key} file (YAML), relative "
-                                 "to the scenario file's folder")
-    speed = sec.quantity("speed", "speed", positive=True)
-    start_x = sec.quantity("start_x", "length")
-    duration = sec.quantity("duration", "time", positive=True)
-    tire_model = sec.string("tire_model", "pneumatic")
-    if tire_model not in TIRE_MODELS:
-        raise sec.error("tire_model", _not_a_tire_model(tire_model))
-
-    out_path, rate = None, DEFAULT_RATE
-    if "output" in sec:
-        out = sec.section("output")
-        out.check_keys(("path", "rate"))
-        for key in ("path", "rate"):
-            if key in out:
-                note(out, key)
-        out_path = out.path_value("path", None)
-        if out_path is not None:
-            _check_output_path(out_path, out)
-        rate = out.quantity("rate", "frequency", DEFAULT_RATE, positive=True)
-        where = "rate" if "rate" in out else None
-        check_output_rate(rate, duration, lambda reason: out.error(where, reason + (
-            "" if where else f" (the default output.rate, {DEFAULT_RATE:g} Hz)")))
+    v = SCHEMA.read(sec)
+    lines = _lines(sec)
+    out = sec.section("output") if "output" in sec else None
+    sol = sec.section("solver") if "solver" in sec else None
+    o = v["output"] or {}
+    rate = o.get("rate") or DEFAULT_RATE
+    if o.get("path") is not None:
+        _check_output_path(o["path"], out)
+    if out is not None and "rate" in out:
+        check_output_rate(rate, v["duration"], lambda reason: out.error("rate", reason))
     else:
-        check_output_rate(rate, duration, lambda reason: sec.error("duration", reason + (
+        check_output_rate(rate, v["duration"], lambda reason: sec.error("duration", reason + (
             f" (the default output rate, {DEFAULT_RATE:g} Hz)")))
-
-    rtol, atol, max_step = DEFAULT_RTOL, DEFAULT_ATOL, None
-    if "solver" in sec:
-        sol = sec.section("solver")
-        sol.check_keys(("rtol", "atol", "max_step"))
-        for key in ("rtol", "atol", "max_step"):
-            if key in sol:
-                note(sol, key)
-        rtol = sol.number("rtol", DEFAULT_RTOL)
-        atol = sol.number("atol", DEFAULT_ATOL)
-        check_tolerances(rtol, atol, lambda key, reason: sol.error(key, reason))
-        if "max_step" in sol:
-            max_step = sol.quantity("max_step", "time", positive=True)
-            if max_step < MIN_MAX_STEP:
-                raise sol.error("max_step", f"{sol.data['max_step']!r} is below {MIN_MAX_STEP:g} s, the floor of the "
-                                            "solver's own step bound: the run would take millions of steps per "
-                                            "second simulated; expected a time such as '1 ms', or leave it out "
-                                            "(bounded from the profile)")
+    s = v["solver"] or {}
+    rtol = s.get("rtol", DEFAULT_RTOL) if s.get("rtol") is not None else DEFAULT_RTOL
+    atol = s.get("atol", DEFAULT_ATOL) if s.get("atol") is not None else DEFAULT_ATOL
+    check_tolerances(rtol, atol, lambda key, reason: (sol or sec).error(key, reason))
 
     def fail(attr, reason):  # anything the checks above let through
         key = FIELD_KEYS.get(attr, attr)
         return InputError(reason, file=str(path), key=key, line=lines.get(key))
 
-    values = dict(aircraft=sec.path_value("aircraft"), runway=sec.path_value("runway"), speed=speed, start_x=start_x,
-                  duration=duration, tire_model=tire_model, output_path=out_path, output_rate=rate, rtol=rtol,
-                  atol=atol, max_step=max_step, name=sec.string("name", Path(path).stem),
-                  description=sec.string("description", ""), path=str(path),
-                  source=Path(path).read_text(encoding="utf-8"), lines=lines)
+    values = dict(aircraft=v["aircraft"], runway=v["runway"], speed=v["speed"], start_x=v["start_x"],
+                  duration=v["duration"], tire_model=v["tire_model"], output_path=o.get("path"), output_rate=rate,
+                  rtol=rtol, atol=atol, max_step=s.get("max_step"), name=v["name"] or Path(path).stem,
+                  description=v["description"] or "", path=str(path),
+                  source=read_text(path, "scenario file"), lines=lines)
     _check_values(SimpleNamespace(**values), fail)
     return Scenario(**values)
+
+
+def _lines(sec) -> dict:
+    """YAML line of each key path of the file (``speed``, ``output.rate``)."""
+    lines = {k: sec.line(k) for k in sec.keys()}
+    for name in ("output", "solver"):
+        if name in sec and isinstance(sec.raw(name), dict):
+            sub = sec.section(name)
+            lines.update({sub.keypath(k): sub.line(k) for k in sub.keys()})
+    return lines
 
 
 def _check_output_path(p: Path, out) -> None:
@@ -298,51 +338,3 @@ def check_tire_model(value: str, where: str = "--tire-model") -> str:
     if value not in TIRE_MODELS:
         raise InputError(_not_a_tire_model(value), key=where)
     return value
-
-
-def check_start_conditions(scenario: Scenario, model) -> None:
-    """What the built model can tell about the start: the aircraft must stand, not fly, and no wall in a tire.
-
-    Called after the model is built (:func:`taxi_sim.simulation.build_model`),
-    before trimming.
-
-    Raises
-    ------
-    InputError
-        - ``speed``: the taxi lift at the scenario speed reaches the gross weight;
-        - ``start_x``: at the start position the runway surface rises above a
-          wheel's axle inside its tire circle (the axle at its parked height above
-          the ground under it), so the tire would stand against a wall.
-    """
-    from .tire import PneumaticTire
-
-    ac = model.aircraft
-    if model.lift >= ac.weight:
-        a = ac.aero
-        v_max = math.sqrt(2.0 * ac.weight / (a.air_density * a.wing_area * a.lift_coefficient))
-        raise InputError(f"at {scenario.speed:.2f} m/s ({scenario.speed / 0.514444444444:.1f} kn) the taxi lift "
-                         f"{model.lift:,.0f} N reaches the gross weight {ac.weight:,.0f} N: the aircraft would fly; "
-                         f"expected a taxi speed below {v_max:.2f} m/s ({v_max / 0.514444444444:.1f} kn) with the "
-                         f"aero of {Path(ac.path).name if ac.path else ac.name}", **scenario.where("speed"))
-    runway = model.runway
-    tires = {}
-    for j, w in enumerate(ac.wheels):
-        profile = runway.profile_for(float(model.wheel_y[j]))
-        x = scenario.start_x + float(model.wheel_offset_x[j])
-        r0, d = w.tire.outside_radius, float(model.parked_tire_deflection[j])
-        height = r0 - d
-        # The wheel stands on the highest ground of its parked footprint (a step's upper edge, say).
-        half = math.sqrt(max(2.0 * r0 * d - d * d, 0.0))
-        lo, hi = profile.limits(np.array([x - half, x + half]))
-        inside = profile.z[(profile.x > x - half) & (profile.x < x + half)]
-        ground = float(max(lo.max(), hi.max(), inside.max(initial=-np.inf)))
-        z = ground + height
-        tire = tires.setdefault(id(w.tire), PneumaticTire(w.tire))
-        loads = tire.evaluate(profile.padded_x, profile.padded_z, [x], z)
-        if bool(loads.surface_above_axle[0]):
-            where = f" of {runway.path}" if runway.path else ""
-            raise InputError(f"at the start the runway surface{where} rises above the axle of wheel {w.name!r} "
-                             f"inside its tire circle (wheel at runway x = {x:.3f} m, axle at z = {z:.3f} m, its "
-                             f"parked height {height:.3f} m above the highest ground of its footprint): the tire "
-                             "would stand against a wall; expected a start_x that puts every wheel on level or "
-                             "gently sloping ground, before or past the obstacle", **scenario.where("start_x"))

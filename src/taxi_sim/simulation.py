@@ -146,7 +146,7 @@ def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[floa
 def build_model(scenario: Scenario, tire_model: str | None = None, aircraft: Aircraft | None = None,
                 runway: Runway | None = None, **model_options) -> AircraftModel:
     """Load the scenario's aircraft and runway (once) and build the model."""
-    from .scenario import check_start_conditions
+    from .startcheck import check_start_conditions
 
     aircraft = aircraft or load_aircraft(scenario.aircraft)
     runway = runway or load_runway(scenario.runway)

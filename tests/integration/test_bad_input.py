@@ -124,7 +124,7 @@ def test_tire_file_that_is_not_a_mapping(capsys, tmp_path, text, needle):
 
 def test_tire_file_that_is_a_directory(capsys, tmp_path):
     rc, out, err = run_cli(capsys, *tire_commands(tmp_path)["load-deflection"])
-    assert_one_line_error(rc, out, err, str(tmp_path), "directory")
+    assert_one_line_error(rc, out, err, str(tmp_path), "is a folder", "tire file")
 
 
 # --------------------------------------------------------------------------

@@ -1,0 +1,66 @@
+"""Start-condition checks: can this scenario's built model start at t = 0?
+
+One module, called by the driver (:func:`taxi_sim.simulation.build_model`)
+and through it by ``taxi-sim check`` (which then also trims), so a scenario
+that cannot start fails before any file is written, as bad input (exit 2).
+The scenario loader checks only what the scenario file holds.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+KNOT = 0.514444444444  # m/s
+
+
+def check_start_conditions(scenario, model) -> None:
+    """What the built model can tell about the start: the aircraft must stand, not fly, and no wall in a tire.
+
+    Called after the model is built (:func:`taxi_sim.simulation.build_model`),
+    before trimming.
+
+    Raises
+    ------
+    InputError
+        - ``speed``: the taxi lift at the scenario speed reaches the gross weight;
+        - ``start_x``: at the start position the runway surface rises above a
+          wheel's axle inside its tire circle (the axle at its parked height above
+          the ground under it), so the tire would stand against a wall.
+    """
+    from .tire import PneumaticTire
+
+    ac = model.aircraft
+    if model.lift >= ac.weight:
+        a = ac.aero
+        v_max = math.sqrt(2.0 * ac.weight / (a.air_density * a.wing_area * a.lift_coefficient))
+        raise InputError(f"at {scenario.speed:.2f} m/s ({scenario.speed / KNOT:.1f} kn) the taxi lift "
+                         f"{model.lift:,.0f} N reaches the gross weight {ac.weight:,.0f} N: the aircraft would fly; "
+                         f"expected a taxi speed below {v_max:.2f} m/s ({v_max / KNOT:.1f} kn) with the "
+                         f"aero of {Path(ac.path).name if ac.path else ac.name}", **scenario.where("speed"))
+    runway = model.runway
+    tires = {}
+    for j, w in enumerate(ac.wheels):
+        profile = runway.profile_for(float(model.wheel_y[j]))
+        x = scenario.start_x + float(model.wheel_offset_x[j])
+        r0, d = w.tire.outside_radius, float(model.parked_tire_deflection[j])
+        height = r0 - d
+        # The wheel stands on the highest ground of its parked footprint (a step's upper edge, say).
+        half = math.sqrt(max(2.0 * r0 * d - d * d, 0.0))
+        lo, hi = profile.limits(np.array([x - half, x + half]))
+        inside = profile.z[(profile.x > x - half) & (profile.x < x + half)]
+        ground = float(max(lo.max(), hi.max(), inside.max(initial=-np.inf)))
+        z = ground + height
+        tire = tires.setdefault(id(w.tire), PneumaticTire(w.tire))
+        loads = tire.evaluate(profile.padded_x, profile.padded_z, [x], z)
+        if bool(loads.surface_above_axle[0]):
+            where = f" of {runway.path}" if runway.path else ""
+            raise InputError(f"at the start the runway surface{where} rises above the axle of wheel {w.name!r} "
+                             f"inside its tire circle (wheel at runway x = {x:.3f} m, axle at z = {z:.3f} m, its "
+                             f"parked height {height:.3f} m above the highest ground of its footprint): the tire "
+                             "would stand against a wall; expected a start_x that puts every wheel on level or "
+                             "gently sloping ground, before or past the obstacle", **scenario.where("start_x"))
