@@ -75,7 +75,7 @@ OUTPUT = Schema("scenario.output", (
     Key("path", "path", None, "the MCAP file (relative to the scenario file); `taxi-sim run --output` overrides "
         "it; default `out/<scenario>-<tire model>.mcap` from the working folder"),
     Key("rate", "frequency", f"{DEFAULT_RATE:g} Hz", "output samples per second, from the solver's dense "
-        f"output; at most {MAX_OUTPUT_RATE:g} Hz and {MAX_SAMPLES:,} samples", positive=True),
+        f"output; at most {MAX_OUTPUT_RATE:,.0f} Hz and {MAX_SAMPLES:,} samples", positive=True),
 ), doc="Where the time history goes and how densely it is sampled.")
 
 SOLVER = Schema("scenario.solver", (

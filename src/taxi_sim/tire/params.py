@@ -1,4 +1,4 @@
-"""Tire data-sheet parameters and the tire file loader."""
+"""Tire data-sheet parameters and the tire file loader (its keys declared once in :data:`SCHEMA`)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, short
+from ..fileio import read_text
+from ..schema import REQUIRED, Key, Schema, register
 from ..units import to_si
 from ..yamlio import item_line, load_yaml
 
@@ -87,16 +89,91 @@ def check_parameters(p: TireParameters, where=None) -> None:
         raise where("bottomed_load", "must be greater than bottoming_load (L_b > L_t)")
 
 
-_KEYS = ("name", "description", "outside_radius", "inflation_pressure", "carcass_pressure_shift",
-         "bottoming_deflection", "bottoming_load", "bottomed_deflection", "bottomed_load",
-         "ambient_pressure", "load_deflection", "section_height", "section_width", "rated_load",
-         "rim_diameter")
-_REQUIRED = ("outside_radius", "inflation_pressure", "carcass_pressure_shift", "bottoming_deflection",
-             "bottoming_load", "bottomed_deflection", "bottomed_load")
+def _table(sec, key):
+    """``load_deflection``: rows ``[deflection, load]``, deflections increasing, loads not decreasing."""
+    rows = sec.list(key)
+    if len(rows) > MAX_TABLE_ROWS:
+        raise sec.error(key, f"has {len(rows):,} rows; expected at most {MAX_TABLE_ROWS:,} [deflection, load] pairs")
+    table = []
+    for i, row in enumerate(rows):
+        where = f"{key}[{i}]"
+        if not isinstance(row, list) or len(row) != 2:
+            raise InputError("expected a pair [deflection, load], e.g. ['4 in', '30000 lbf']",
+                             file=sec.file, key=where, line=item_line(rows, i))
+        d = to_si(row[0], "length", file=sec.file, key=where, line=item_line(rows, i))
+        f = to_si(row[1], "force", file=sec.file, key=where, line=item_line(rows, i))
+        table.append((d, f))
+    table = np.array(table, dtype=float).reshape(-1, 2)
+    if len(table) < 2:
+        raise sec.error(key, "needs at least two [deflection, load] pairs")
+    if np.any(table[:, 0] < 0) or np.any(table[:, 1] < 0):
+        raise sec.error(key, "deflections and loads must not be negative")
+    for i in range(1, len(table)):
+        if not table[i, 0] > table[i - 1, 0]:
+            raise InputError(f"deflections must increase from row to row: {short(rows[i][0])} after "
+                             f"{short(rows[i - 1][0])}", file=sec.file, key=f"{key}[{i}]", line=item_line(rows, i))
+        if table[i, 1] < table[i - 1, 1]:
+            raise InputError(f"loads must not decrease from row to row: {short(rows[i][1])} after "
+                             f"{short(rows[i - 1][1])} (a tire does not get softer as it deflects more)",
+                             file=sec.file, key=f"{key}[{i}]", line=item_line(rows, i))
+    return table
+
+
+#: Most rows of a ``load_deflection`` table (a four-part fit has five).
+MAX_TABLE_ROWS = 1000
+#: Ranges of the data-sheet values [SI] and why.
+RADIUS_RANGE = (0.05, 2.0)        # m: a 4-in wheel to twice the largest aircraft tire (R0 about 0.75 m)
+PRESSURE_RANGE = (1.0e3, 5.0e6)   # Pa: 0.15 psi to 725 psi, about twice the highest aircraft tire pressure
+DEFLECTION_RANGE = (1.0e-4, 2.0)  # m: a tenth of a millimetre to the largest radius
+LOAD_RANGE = (1.0, 1.0e7)         # N: 0.2 lbf to 2.2 million lbf, past any tire's bottoming load
+AMBIENT_RANGE = (1.0e4, 2.0e5)    # Pa: 1.5 to 29 psi; sea level 14.7 psi, the highest airports about 9 psi
+
+
+def _quantity(name, kind, default, doc, rng, why, **rules):
+    return Key(name, kind, default, doc, range=rng, why=why, **rules)
+
+
+_WHY_R = "a 4-in wheel to twice the largest aircraft tire"
+_WHY_P = "up to about twice the highest aircraft tire pressure"
+_WHY_L = "past any aircraft tire's bottoming load"
+
+#: The keys of a tire file, each declared once.
+SCHEMA = Schema("tire", (
+    Key("name", "text", None, "shown in plots and metadata; default the file name"),
+    Key("description", "text", None, "free text"),
+    _quantity("outside_radius", "length", REQUIRED, "R0, unloaded outside radius", RADIUS_RANGE, _WHY_R,
+              positive=True),
+    _quantity("inflation_pressure", "pressure", REQUIRED, "P0, gauge inflation pressure", PRESSURE_RANGE, _WHY_P,
+              positive=True),
+    _quantity("carcass_pressure_shift", "pressure", REQUIRED, "Pc, carcass pressure shift (Eq. 22)",
+              (0.0, PRESSURE_RANGE[1]), _WHY_P, nonnegative=True),
+    _quantity("bottoming_deflection", "length", REQUIRED, "Bt, deflection at the bottoming threshold",
+              DEFLECTION_RANGE, "below R0", positive=True),
+    _quantity("bottoming_load", "force", REQUIRED, "Lt, flat-surface load at Bt", LOAD_RANGE, _WHY_L,
+              positive=True),
+    _quantity("bottomed_deflection", "length", REQUIRED, "Bb, deflection when bottomed (> Bt)", DEFLECTION_RANGE,
+              "below R0", positive=True),
+    _quantity("bottomed_load", "force", REQUIRED, "Lb, flat-surface load at Bb (> Lt)", LOAD_RANGE, _WHY_L,
+              positive=True),
+    _quantity("ambient_pressure", "pressure", "14.7 psi", "Pa, ambient pressure", AMBIENT_RANGE,
+              "sea level 14.7 psi, the highest airports about 9 psi", positive=True),
+    Key("load_deflection", "list", None, "rows `[deflection, load]` of the spring model's table (deflections "
+        "increasing, loads not decreasing); default a four-part fit of the pneumatic model's flat curve",
+        reader=_table),
+    Key("section_height", "length", None, "data sheet (accepted, not used)", positive=True),
+    Key("section_width", "length", None, "data sheet (accepted, not used)", positive=True),
+    Key("rated_load", "force", None, "data sheet (accepted, not used)", positive=True),
+    Key("rim_diameter", "length", None, "data sheet (accepted, not used)", positive=True),
+), doc="A tire's seven data-sheet parameters (the paper's 'Input Parameters') and an optional spring table.")
+
+register(SCHEMA)
+
+_PARAMS = ("outside_radius", "inflation_pressure", "carcass_pressure_shift", "bottoming_deflection",
+           "bottoming_load", "bottomed_deflection", "bottomed_load", "ambient_pressure")
 
 
 def load_tire(path) -> TireParameters:
-    """Read a tire file (``aircraft/tires/*.yaml``).
+    """Read a tire file (``aircraft/tires/*.yaml``, keys in :data:`SCHEMA`).
 
     Parameters
     ----------
@@ -109,58 +186,20 @@ def load_tire(path) -> TireParameters:
     Raises
     ------
     InputError
-        Missing file or key, bad unit, parameters out of order.
+        Missing file or key, bad unit, a value outside its range, parameters
+        out of order, an inconsistent calibration.
     """
     sec = load_yaml(path, "tire file")
-    sec.check_keys(_KEYS, _REQUIRED)
-    q = sec.quantity
-    values = dict(
-        outside_radius=q("outside_radius", "length", positive=True),
-        inflation_pressure=q("inflation_pressure", "pressure", positive=True),
-        carcass_pressure_shift=q("carcass_pressure_shift", "pressure", nonnegative=True),
-        bottoming_deflection=q("bottoming_deflection", "length", positive=True),
-        bottoming_load=q("bottoming_load", "force", positive=True),
-        bottomed_deflection=q("bottomed_deflection", "length", positive=True),
-        bottomed_load=q("bottomed_load", "force", positive=True),
-        ambient_pressure=q("ambient_pressure", "pressure", STANDARD_AMBIENT_PRESSURE, positive=True),
-    )
-    for key in ("section_height", "section_width", "rim_diameter"):
-        q(key, "length", None)
-    q("rated_load", "force", None)
-    table = None
-    if "load_deflection" in sec:
-        rows = sec.list("load_deflection")
-        table = []
-        for i, row in enumerate(rows):
-            key = f"load_deflection[{i}]"
-            if not isinstance(row, list) or len(row) != 2:
-                raise InputError("expected a pair [deflection, load], e.g. ['4 in', '30000 lbf']",
-                                 file=sec.file, key=key, line=item_line(rows, i))
-            d = to_si(row[0], "length", file=sec.file, key=key, line=item_line(rows, i))
-            f = to_si(row[1], "force", file=sec.file, key=key, line=item_line(rows, i))
-            table.append((d, f))
-        table = np.array(table, dtype=float)
-        if len(table) < 2:
-            raise sec.error("load_deflection", "needs at least two [deflection, load] pairs")
-        if np.any(table[:, 0] < 0) or np.any(table[:, 1] < 0):
-            raise sec.error("load_deflection", "deflections and loads must not be negative")
-        for i in range(1, len(table)):
-            if not table[i, 0] > table[i - 1, 0]:
-                raise InputError(f"deflections must increase from row to row: {rows[i][0]!r} after {rows[i - 1][0]!r}",
-                                 file=sec.file, key=f"load_deflection[{i}]", line=item_line(rows, i))
-            if table[i, 1] < table[i - 1, 1]:
-                raise InputError(f"loads must not decrease from row to row: {rows[i][1]!r} after {rows[i - 1][1]!r} "
-                                 "(a tire does not get softer as it deflects more)",
-                                 file=sec.file, key=f"load_deflection[{i}]", line=item_line(rows, i))
-    name = sec.string("name", Path(path).stem)
+    v = SCHEMA.read(sec)
+    values = {k: v[k] for k in _PARAMS}
 
     def where(key, reason):
         return sec.error(key, reason)
 
     params = object.__new__(TireParameters)
-    for k, v in dict(values, load_deflection=table, name=name, source=Path(path).read_text(encoding="utf-8"),
-                     path=str(path)).items():
-        object.__setattr__(params, k, v)
+    for k, val in dict(values, load_deflection=v["load_deflection"], name=v["name"] or Path(path).stem,
+                       source=read_text(path, "tire file"), path=str(path)).items():
+        object.__setattr__(params, k, val)
     check_parameters(params, where)
     check_calibration(params, where)
     return params
