@@ -89,6 +89,9 @@ def check_output(path, *, kind: str, inputs=(), force: bool = False, option: str
     def fail(reason):
         return InputError(reason, file=text, key=option)
 
+    if not p.is_absolute():
+        check_working_folder(fail)
+
     try:
         exists = p.exists() or p.is_symlink()
         is_dir = p.is_dir()
@@ -127,6 +130,18 @@ def check_output(path, *, kind: str, inputs=(), force: bool = False, option: str
         raise fail(f"exists and is not {_WORDS[kind]} ({_looks_like(p)}); give another name, or --force to "
                    "replace it")
     return p
+
+
+CWD_GONE = ("the current folder no longer exists (it was deleted or moved); cd to a folder that exists and run "
+            "again")
+
+
+def check_working_folder(fail=None) -> None:
+    """InputError when the working folder has been deleted (relative paths cannot resolve)."""
+    try:
+        os.getcwd()
+    except FileNotFoundError:
+        raise (fail(CWD_GONE) if fail else InputError(CWD_GONE)) from None
 
 
 def ensure_parent(path, option=None) -> None:
@@ -199,12 +214,16 @@ def write_atomically(path, mode: str = "w"):
     """
     path = Path(path)
     tmp = temporary_name(path, ".tmp")
-    f = open(tmp, "w", encoding="utf-8", newline="") if mode == "w" else open(tmp, "wb")
     try:
-        with f:
-            yield f
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+        f = open(tmp, "w", encoding="utf-8", newline="") if mode == "w" else open(tmp, "wb")
+        try:
+            with f:
+                yield f
+            os.replace(tmp, path)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
+            raise
+    except OSError as exc:  # name the file the user asked for, and say nothing was left
+        raise OSError(exc.errno, f"{exc.strerror or exc} (nothing was written; {path} is as it was)",
+                      str(path)) from None

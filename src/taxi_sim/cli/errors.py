@@ -67,7 +67,7 @@ def run_guarded(func, args) -> int:
         _quiet_stdout()
         return 0
     except FileNotFoundError as exc:
-        if exc.filename is None and _cwd_gone():
+        if _cwd_gone():
             _say("taxi-sim: error: the current folder no longer exists (deleted or moved); cd to a folder that "
                  "exists and run again")
             return 2
