@@ -302,3 +302,16 @@ def _no_key(schema, dotted_key, names) -> str:
     hint = f"; did you mean {close[0]!r}?" if close else f"; accepted: {', '.join(known[:12])}" + \
         (", ..." if len(known) > 12 else "")
     return f"no value {dotted_key!r} in {schema.name}{hint}"
+
+
+def aircraft_overrides() -> Schema:
+    """What a sweep may override in an aircraft, from the aircraft's own schemas (no key restated).
+
+    ``mass.<key>`` (``mass.cg.x``), ``aero.<key>``, ``struts.<name or glob>.<key>``;
+    use with :func:`read_override` and ``names={"struts": [strut names]}``.
+    """
+    from .aircraft.keys import AERO, MASS, STRUT
+
+    return Schema("aircraft", (Key("mass", "mapping", None, "mass properties", schema=MASS),
+                               Key("aero", "mapping", None, "taxi aerodynamics", schema=AERO),
+                               Key("struts", "named", None, "struts by name", schema=STRUT)))
