@@ -14,7 +14,8 @@ def short(value) -> str:
 
     Never walks a whole structure (an alias graph, a 9 KB CSV read as text).
     """
-    return _SHORT.repr(value)
+    text = _SHORT.repr(value)
+    return text if len(text) <= 120 else text[:116] + " ..."
 
 
 class TaxiSimError(Exception):
