@@ -1,14 +1,17 @@
-"""The whole aircraft: state layout, rigging, and the right-hand side (pure SI).
+"""The whole aircraft: state layout, rigging and the packed constants (pure SI).
 
 Freedoms (n = 3 + n_modes + n_struts): airframe CG height Z [m, above the
 runway datum], pitch theta [rad, nose up +], roll phi [rad, left wing up +],
-modal coordinates q_k, and each strut's axle height z_u [m].  The state is
-``y = [positions, velocities]`` (2 n values: 28 for the default aircraft).
+modal coordinates q_k, and each strut's axle height z_u [m] (docs/aircraft-model.md,
+Eq. A1).  The state is ``y = [positions, velocities]`` (2 n values: 28 for
+the default aircraft).
 
 Small angles: a point at (dx, dy) from the CG moves vertically by
-Z + dx theta + dy phi + sum_k phi_k q_k.  Strut stroke (compression +) is
+Z + dx theta + dy phi + sum_k phi_k q_k (A2).  Strut stroke (compression +) is
 s = e - (Z_attach - z_u), with the rigging length e fixed so the parked
-aircraft sits level at its CG height (see :meth:`AircraftModel.rig`).
+aircraft sits level at its CG height (see :meth:`AircraftModel.rig`).  The
+equations of motion are the compiled kernels of :mod:`taxi_sim.kernels`
+(the only implementation); this module sets up what they read.
 """
 
 from __future__ import annotations
@@ -17,20 +20,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .aircraft import G0, Aircraft
+from .aircraft import G0, Aircraft, parked_strut_loads
 from .errors import InputError
-from .gear import StrutArrays, strut_forces
+from .kernels import strut as strut_law
+from .kernels.tire import njit
 from .tire import make_tire_set
-from .tire.kernels import njit
 
 
 @dataclass
 class Counters:
-    """Work counts of one run."""
+    """Work counts of calls made through :meth:`AircraftModel.rhs` (tests, scipy's solvers)."""
 
     rhs_evaluations: int = 0
-    tire_calls: int = 0        # one per wheel per evaluation
+    tire_calls: int = 0        # counted inside the compiled kernel, one per wheel call
     output_evaluations: int = 0
+
+
+class StrutLimits:
+    """Per-strut constants read outside the kernels: full stroke and piston area, shape (n_struts,)."""
+
+    def __init__(self, SP):
+        self.stroke = SP[strut_law.STROKE].copy()
+        self.piston_area = SP[strut_law.AREA].copy()
 
 
 class AircraftModel:
@@ -42,21 +53,28 @@ class AircraftModel:
     runway : taxi_sim.runway.Runway
     tire_model : {'pneumatic', 'spring'}
     speed : float
-        Forward speed [m/s], held constant.
+        Forward speed [m/s] at t = 0 (constant unless ``motion`` says otherwise).
     start_x : float
         Runway x of the nose-gear axle at t = 0 [m].
+    motion : taxi_sim.motion.Motion, optional
+        Nose-gear x(t) and V(t); default constant speed ``speed`` from ``start_x``.
     damping : bool
         False turns off oleo, friction, stop and modal damping (energy tests).
     aero : bool
         False turns off taxi lift, pitching moment and pitch damping.
     """
 
+    G0 = G0
+
     def __init__(self, aircraft: Aircraft, runway, tire_model: str, speed: float, start_x: float,
-                 damping: bool = True, aero: bool = True):
+                 damping: bool = True, aero: bool = True, motion=None):
         if tire_model not in ("pneumatic", "spring"):
             raise InputError(f"tire model must be 'pneumatic' or 'spring', got {tire_model!r}")
         self.aircraft, self.runway, self.tire_model = aircraft, runway, tire_model
-        self.speed, self.start_x = float(speed), float(start_x)
+        from .motion import ConstantSpeed
+
+        self.motion = motion if motion is not None else ConstantSpeed(float(start_x), float(speed))
+        self.speed, self.start_x = float(self.motion.speed(0.0)), float(self.motion.x(0.0))
         self.damping, self.aero_on = damping, aero
         self.counters = Counters()
         ac = aircraft
@@ -97,50 +115,43 @@ class AircraftModel:
         self.wheel_y = np.array([ac.struts[i].y + w.y_offset for i, w in zip(self.wheel_strut, ac.wheels)])
         self.tires = make_tire_set(tire_model, [w.tire for w in ac.wheels])
         self.outside_radius = np.array([w.tire.outside_radius for w in ac.wheels])
-        self._groups = self._profile_groups(runway)
+        self._profile_cache = {}
         self.wheels_per_strut = np.bincount(self.wheel_strut, minlength=ns)
         self.wheel_to_strut = np.zeros((self.n_wheels, ns))
         self.wheel_to_strut[np.arange(self.n_wheels), self.wheel_strut] = 1.0
 
-        # Aerodynamics.
-        a = ac.aero
-        self.qbar = 0.5 * a.air_density * self.speed ** 2 if aero else 0.0
-        self.lift = self.qbar * a.wing_area * a.lift_coefficient
-        self.aero_moment = self.qbar * a.wing_area * a.mean_chord * a.pitching_moment_coefficient
-        self.pitch_damping = (self.qbar * a.wing_area * a.mean_chord * a.pitch_damping_coefficient
-                              * a.mean_chord / (2.0 * self.speed)) if aero and self.speed > 0 else 0.0
-
         self.rig()
+        # Aerodynamics at the start speed (A6, A7; the run follows V(t)).
+        self.lift, self.aero_moment, self.pitch_damping = self.aero_loads(self.speed)
 
     # ------------------------------------------------------------------
-    def _profile_groups(self, runway):
-        """Wheels grouped by the profile under them: [(wheel indices, px, pz, tire set)]."""
-        self.profile_arrays = {"left": simplified(runway.left.padded_x, runway.left.padded_z)}
-        self.profile_arrays["right"] = self.profile_arrays["left"] if runway.is_uniform else \
-            simplified(runway.right.padded_x, runway.right.padded_z)
-        if runway.is_uniform:
-            px, pz = self.profile_arrays["left"]
-            return [(np.arange(self.n_wheels), px, pz, self.tires)]
-        groups = []
-        for name, side in (("left", runway.left), ("right", runway.right)):
-            idx = np.array([i for i, y in enumerate(self.wheel_y) if runway.profile_for(y) is side])
-            if idx.size:
-                tires = type(self.tires)([self.tires.tires[i] for i in idx])
-                groups.append((idx, *self.profile_arrays[name], tires))
-        return groups
+    def profile_arrays_for(self, profile):
+        """The vertices of ``profile`` as the kernels use them: simplified (see :func:`simplified`)."""
+        key = id(profile)
+        if key not in self._profile_cache:
+            x = getattr(profile, "padded_x", profile.x)
+            z = getattr(profile, "padded_z", profile.z)
+            self._profile_cache[key] = (profile, simplified(x, z))
+        return self._profile_cache[key][1]
+
+    def profiles(self):
+        """The distinct profiles under the wheels, in wheel order."""
+        seen = {}
+        for y in self.wheel_y:
+            p = self.runway.profile_for(float(y))
+            seen.setdefault(id(p), p)
+        return list(seen.values())
+
+    def aero_loads(self, speed: float):
+        """Taxi lift [N], pitching moment [N m], pitch-damping coefficient at ``speed`` (the kernel's A6, A7)."""
+        from .compiled import pack_airframe
+        from .kernels.airframe import aero_loads
+
+        return tuple(float(v) for v in aero_loads(pack_airframe(self), float(speed)))
 
     def static_strut_loads(self) -> np.ndarray:
-        """Parked strut loads [N]: the least-norm set in equilibrium with the weight.
-
-        The airframe is statically indeterminate on more than three struts; the
-        parked loads are those of a rigid airframe on equal-stiffness struts
-        (loads linear in strut x and y), which balance weight, pitch and roll.
-        """
-        A = np.vstack([np.ones(self.n_struts), self.T[:, 1], self.T[:, 2]])
-        airframe_weight = self.sprung_mass * G0
-        rhs = np.array([airframe_weight, 0.0, 0.0])
-        loads = A.T @ np.linalg.lstsq(A @ A.T, rhs, rcond=None)[0]
-        return loads
+        """Parked strut loads [N] (no lift): :func:`taxi_sim.aircraft.parked_strut_loads`."""
+        return parked_strut_loads(self.aircraft)
 
     def rig(self):
         """Rigging lengths e and parked loads F0, so that parked the aircraft sits level at cg_height."""
@@ -150,10 +161,11 @@ class AircraftModel:
             bad = self.strut_names[int(np.argmin(f0))]
             raise InputError(f"strut {bad!r} would carry no load parked (CG outside the gear footprint?)",
                              file=ac.path or None, key="struts")
-        self.strut = StrutArrays.build(ac.struts, f0)
+        self.SP, self.PIN = strut_law.pack_struts(ac.struts, f0)
+        self.strut = StrutLimits(self.SP)
         stroke0 = np.empty(self.n_struts)
         for i, st in enumerate(ac.struts):
-            preload = st.oleo.air_force(0.0)
+            preload = float(strut_law.air_force(i, 0.0, self.SP))
             if f0[i] <= preload:
                 raise InputError(
                     f"strut {st.name!r}: the parked load {f0[i]:.0f} N is below the top-out preload "
@@ -176,6 +188,16 @@ class AircraftModel:
         self.parked_position = np.concatenate([[ac.cg_height, 0.0, 0.0], np.zeros(self.n_modes), zu0])
         self.modal_static_force = self.T[:, 3:].T @ f0
 
+    def _parked_stroke(self, i: int, force: float) -> float:
+        """The stroke at which strut i's air spring (the kernel's S1) carries ``force``."""
+        from scipy.optimize import brentq
+
+        top = float(self.SP[strut_law.MAX_AIR, i])
+        f = lambda s: strut_law.air_force(i, s, self.SP) - force  # noqa: E731
+        if f(top) < 0:
+            return top * 1.0001 + 1.0
+        return brentq(f, 0.0, top, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+
     def _static_deflection(self, wheel: int, load: float) -> float:
         from scipy.optimize import brentq
 
@@ -195,145 +217,25 @@ class AircraftModel:
 
     # ------------------------------------------------------------------
     def nose_x(self, t):
-        return self.start_x + self.speed * t
+        """Runway x of the nose-gear axle at times t [m] (the motion's x(t))."""
+        return self.motion.x(t)
 
-    def evaluate(self, t, pos, vel, details: bool = False, count: bool = True):
-        """Forces and accelerations for a batch of states.
+    def packed(self):
+        """The compiled kernels' named structures for this model (built on each call)."""
+        from .compiled import pack
 
-        Parameters
-        ----------
-        t : ndarray, shape (B,)
-        pos, vel : ndarray, shape (B, n)
-        details : bool
-            Return every part (outputs) as well as the accelerations.
-        count : bool
-            Count the tire-model calls (False for outputs and trim, which are not state evaluations).
-
-        Returns
-        -------
-        acc : ndarray, shape (B, n)
-        parts : dict (when ``details``)
-        """
-        B = pos.shape[0]
-        na = self.n_air
-        air, air_v = pos[:, :na], vel[:, :na]
-        zu, zu_v = pos[:, na:], vel[:, na:]
-        za = air @ self.T.T
-        za_v = air_v @ self.T.T
-        s = self.rigging - (za - zu)
-        s_dot = zu_v - za_v
-        f_strut, f_air, f_hyd, f_fric, f_stop = strut_forces(self.strut, s, s_dot, self.damping)
-
-        # Tires: all wheels of all batch rows in one call per profile.
-        xw = (self.start_x + self.speed * t)[:, None] + self.wheel_offset_x
-        zw = zu[:, self.wheel_strut]
-        loads = self._tire_loads(xw, zw)
-        if count:
-            self.counters.tire_calls += B * self.n_wheels
-        fv = loads.vertical.reshape(B, self.n_wheels)
-        fu = loads.drag.reshape(B, self.n_wheels)
-        fv_strut = fv @ self.wheel_to_strut
-
-        # Airframe generalized forces.
-        q_air = f_strut @ self.T
-        q_air[:, 0] += self.lift - self.sprung_mass * G0
-        drag_arm = air[:, :1] - zw                       # CG height above each axle
-        q_air[:, 1] += self.aero_moment + self.pitch_damping * air_v[:, 1] - (fu * drag_arm).sum(axis=1)
-        q_air[:, 3:] -= self.modal_static_force
-        acc_air = q_air / self.mass_air
-        if self.n_modes:
-            q, qd = air[:, 3:], air_v[:, 3:]
-            acc_air[:, 3:] -= 2.0 * self.zeta * self.omega * qd + self.omega ** 2 * q
-        acc_u = (fv_strut - f_strut) / self.unsprung_mass - G0
-        acc = np.concatenate([acc_air, acc_u], axis=1)
-        if not details:
-            return acc
-        parts = dict(stroke=s, stroke_rate=s_dot, strut_force=f_strut, air_force=f_air, hydraulic_force=f_hyd,
-                     friction_force=f_fric, stop_force=f_stop, wheel_x=xw, wheel_z=zw, tire=loads,
-                     tire_vertical=fv, tire_drag=fu, station_accel=acc_air @ self.S.T)
-        return acc, parts
-
-    def _tire_loads(self, xw, zw):
-        B = xw.shape[0]
-        if len(self._groups) == 1:
-            idx, px, pz, tires = self._groups[0]
-            if B > 1:
-                tires = self._batch_tires(tires, B)
-            return tires.evaluate(px, pz, xw.ravel(), zw.ravel())
-        out = None
-        for idx, px, pz, tires in self._groups:
-            if B > 1:
-                tires = self._batch_tires(tires, B)
-            part = tires.evaluate(px, pz, xw[:, idx].ravel(), zw[:, idx].ravel())
-            if out is None:
-                out = [np.empty((B, self.n_wheels), dtype=np.asarray(a).dtype) for a in part]
-            for k, a in enumerate(part):
-                out[k][:, idx] = np.asarray(a).reshape(B, len(idx))
-        return type(part)(*(a.ravel() for a in out))
-
-    def _batch_tires(self, tires, B):
-        """The tire set repeated B times, for a batch of B states (kept for the last batch size)."""
-        key = (id(tires), B)
-        cache = self.__dict__.setdefault("_batch_cache", {})
-        if key not in cache:
-            if len(cache) > 8:
-                cache.clear()
-            cache[key] = type(tires)(tires.tires * B)
-        return cache[key]
+        return pack(self)
 
     def rhs(self, t, y):
-        """dy/dt for the integrator (one state)."""
+        """dy/dt at one state through the compiled right-hand side (for tests and scipy's solvers)."""
+        from .compiled import rhs_function
+
+        f = self.__dict__.get("_rhs")
+        if f is None:
+            f = self._rhs = rhs_function(self.packed())
         self.counters.rhs_evaluations += 1
-        n = self.n
-        acc = self.evaluate(np.array([t]), y[None, :n], y[None, n:])
-        return np.concatenate([y[n:], acc[0]])
-
-    # ------------------------------------------------------------------
-    def energy(self, y):
-        """Mechanical energy [J] of states y (shape (B, 2n)) on a flat runway with damping off.
-
-        Kinetic + gravity + air springs + tires + modal strain (+ the parked
-        modal load); conserved when damping and aerodynamics are off.
-        """
-        n, na = self.n, self.n_air
-        pos, vel = y[:, :n], y[:, n:]
-        ke = 0.5 * (vel[:, :na] ** 2 * self.mass_air).sum(axis=1) + 0.5 * (vel[:, na:] ** 2 * self.unsprung_mass).sum(axis=1)
-        pe = self.sprung_mass * G0 * pos[:, 0] + (self.unsprung_mass * G0 * pos[:, na:]).sum(axis=1)
-        q = pos[:, 3:na]
-        pe += 0.5 * (self.mass_air[3:] * self.omega ** 2 * q ** 2).sum(axis=1) + q @ self.modal_static_force
-        za = pos[:, :na] @ self.T.T
-        s = self.rigging - (za - pos[:, na:])
-        pe += self._strut_energy(s).sum(axis=1)
-        zw = pos[:, na:][:, self.wheel_strut]
-        pe += self._tire_energy(zw).sum(axis=1)
-        return ke + pe
-
-    def _strut_energy(self, s):
-        c = self.strut
-        n = c.exponent
-        v = c.air_volume - c.piston_area * s
-        # integral of the polytropic force from 0 to s, minus atmosphere
-        isothermal = np.isclose(n, 1.0)
-        m = np.where(isothermal, 2.0, n)  # placeholder exponent where the log form applies
-        e_poly = c.p0_abs * c.air_volume ** m * (v ** (1 - m) - c.air_volume ** (1 - m)) / (m - 1)
-        e_log = c.p0_abs * c.air_volume * np.log(c.air_volume / v)
-        e_air = np.where(isothermal, e_log, e_poly) - c.p_atm * c.piston_area * s
-        over = np.maximum(s - c.stroke, 0.0)
-        under = np.minimum(s, 0.0)
-        return e_air + 0.5 * c.stop_stiffness * (over ** 2 + under ** 2)
-
-    def _tire_energy(self, zw):
-        """Work stored in each tire on a flat runway at z = 0 (quadrature of its flat curve)."""
-        defl = self.outside_radius - zw
-        out = np.zeros_like(defl)
-        grid = np.linspace(0.0, 1.0, 4001)
-        for i, tire in enumerate(self.tires.tires):
-            d = np.maximum(defl[:, i], 0.0)
-            top = max(d.max(), 1e-9)
-            dd = grid * top
-            f = tire.flat_curve(dd).vertical if self.tire_model == "pneumatic" else tire.load(dd)
-            w = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(dd))])
-            out[:, i] = np.interp(d, dd, w)
+        out = f(t, y)
+        self.counters.tire_calls = int(f.calls[0])
         return out
 
 

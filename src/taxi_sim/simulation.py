@@ -1,8 +1,11 @@
-"""The integrator driver: trim, adaptive RK45 with a bounded step, sampled outputs.
+"""The integrator driver: trim, the compiled Dormand-Prince stepper with a bounded step, outputs.
 
-:func:`simulate` returns a :class:`RunResult` (times, outputs by topic and
-field, trim, solver statistics, peaks); sinks such as the MCAP writer receive
-the outputs batch by batch while the run goes, so a long run streams.
+:func:`simulate` returns a :class:`RunResult` (a :class:`~taxi_sim.history.TimeHistory`
+with the scenario, model and trim); sinks such as the MCAP writer receive the
+outputs batch by batch while the run goes, so a long run streams.  The
+integrator is the compiled stepper of :mod:`taxi_sim.kernels.dopri` (the
+method and step control of scipy's RK45, tested against it); peaks and
+exceedances come from the solution (:mod:`taxi_sim.peaks`).
 """
 
 from __future__ import annotations
@@ -11,13 +14,13 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import RK45
 
 from . import __version__
 from .aircraft import Aircraft, load_aircraft
-from .errors import InputError, SimulationError
+from .errors import SimulationError, TaxiSimError
+from .history import TimeHistory
 from .model import AircraftModel
-from .outputs import _ident, assemble, batch, topic_fields
+from .outputs import assemble, topic_fields
 from .runway import Runway, load_runway
 from .scenario import Scenario
 from .trim import Trim, trim
@@ -27,88 +30,42 @@ STEP_TRAVEL_FRACTION = 1.0
 
 
 @dataclass
-class RunResult:
-    """A finished (or failed) run.
+class RunResult(TimeHistory):
+    """A finished (or failed) run: a :class:`TimeHistory` with its scenario, model and trim.
 
-    Attributes
-    ----------
-    times : ndarray
-        Sample times [s].
-    topics : dict
-        Topic -> field -> ndarray, as written to MCAP (empty when not kept).
-    trim : Trim
-    stats : dict
-        steps, rejected steps, rhs_evaluations, tire_calls, cpu_s, wall_s,
-        max_step_s, ...
-    peaks : dict
-        Extremes over the run (see :class:`Peaks`).
-    status : str
-        'ok', 'failed' or 'interrupted'.
-    reason : str
+    Extra attributes: ``scenario``, ``model``, ``trim``, ``fault`` (the
+    SimulationError of a failed run), ``exceedances`` (see
+    :class:`taxi_sim.peaks.Exceedances`).
     """
 
-    scenario: Scenario
-    model: AircraftModel
-    trim: Trim
-    times: np.ndarray
-    topics: dict
-    stats: dict
-    peaks: dict
-    status: str = "ok"
-    reason: str = ""
-    metadata: dict = field(default_factory=dict)
+    scenario: Scenario = None
+    model: AircraftModel = None
+    trim: Trim = None
+    fault: object = None
+    exceedances: list = field(default_factory=list)
+    _exceed: object = field(default=None, repr=False)
 
-    def __getitem__(self, topic):
-        return self.topics[topic]
-
-    @property
-    def ok(self) -> bool:
-        return self.status == "ok"
+    def envelope(self, station: str, bin_m: float):
+        """(x_edges_m, peak_abs_g): largest |acceleration| of the solution per bin of nose-gear runway x."""
+        return self._exceed.envelope(station, bin_m)
 
 
-class Peaks:
-    """Running extremes of the outputs, updated batch by batch (memory flat in duration)."""
+class Events:
+    """First wheel hop and tire bottoming of each wheel, from the output samples."""
 
     def __init__(self, model):
         self.model = model
-        self.station = {s: 0.0 for s in model.station_names}
-        self.strut = {s: {"max_vertical_N": -np.inf, "min_vertical_N": np.inf, "max_abs_drag_N": 0.0,
-                          "min_stroke_m": np.inf, "max_stroke_m": -np.inf, "bottomed": False,
-                          "topped_out": False} for s in model.strut_names}
-        self.wheel = {w: {"hop": False, "tire_bottomed": False, "max_vertical_N": 0.0}
-                      for w in model.wheel_names}
-        self.events = []
+        self.seen = set()
+        self.items = []
 
     def update(self, t, out):
-        for s in self.station:
-            a = out["/stations"][f"{_ident(s)}_accel_g"]
-            k = int(np.argmax(np.abs(a)))
-            if abs(a[k]) > abs(self.station[s]):
-                self.station[s] = float(a[k])
-        for s, d in self.strut.items():
-            o = out[f"/strut/{s}"]
-            d["max_vertical_N"] = max(d["max_vertical_N"], float(o["vertical_load_N"].max()))
-            d["min_vertical_N"] = min(d["min_vertical_N"], float(o["vertical_load_N"].min()))
-            d["max_abs_drag_N"] = max(d["max_abs_drag_N"], float(np.abs(o["drag_load_N"]).max()))
-            d["min_stroke_m"] = min(d["min_stroke_m"], float(o["stroke_m"].min()))
-            d["max_stroke_m"] = max(d["max_stroke_m"], float(o["stroke_m"].max()))
-            d["bottomed"] |= bool(o["bottomed"].any())
-            d["topped_out"] |= bool(o["topped_out"].any())
-        for j, (w, d) in enumerate(self.wheel.items()):
+        for j, w in enumerate(self.model.wheel_names):
             o = out[f"/wheel/{w}"]
-            hop = ~o["in_contact"]
-            bottomed = o["deflection_m"] > self.model.aircraft.wheels[j].tire.bottoming_deflection
-            if hop.any() and not d["hop"]:
-                self.events.append((float(t[np.argmax(hop)]), w, "wheel hop"))
-            if bottomed.any() and not d["tire_bottomed"]:
-                self.events.append((float(t[np.argmax(bottomed)]), w, "tire bottoming"))
-            d["hop"] |= bool(hop.any())
-            d["tire_bottomed"] |= bool(bottomed.any())
-            d["max_vertical_N"] = max(d["max_vertical_N"], float(o["vertical_load_N"].max()))
-
-    def as_dict(self) -> dict:
-        return {"stations_accel_g": dict(self.station), "struts": self.strut, "wheels": self.wheel,
-                "events": [{"t_s": t, "component": c, "event": e} for t, c, e in self.events]}
+            bottoming = self.model.aircraft.wheels[j].tire.bottoming_deflection
+            for what, mask in (("wheel hop", ~o["in_contact"]), ("tire bottoming", o["deflection_m"] > bottoming)):
+                if (w, what) not in self.seen and mask.any():
+                    self.seen.add((w, what))
+                    self.items.append((float(t[np.argmax(mask)]), w, what))
 
 
 def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[float, float]:
@@ -128,10 +85,11 @@ def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[floa
         The controlling length [m].
     """
     lengths = []
-    x0 = model.start_x + model.wheel_offset_x.min() - model.outside_radius.max()
-    x1 = model.start_x + model.speed * duration + model.outside_radius.max()
-    arrays = {id(a[0]): a for a in model.profile_arrays.values()}
-    for x, z in arrays.values():  # simplified profiles: an element is a feature of equal slope
+    x0 = float(min(model.motion.x(0.0), model.motion.x(duration))) + model.wheel_offset_x.min() \
+        - model.outside_radius.max()
+    x1 = float(max(model.motion.x(0.0), model.motion.x(duration))) + model.outside_radius.max()
+    for prof in model.profiles():
+        x, z = model.profile_arrays_for(prof)  # simplified profiles: an element is a feature of equal slope
         dx = np.diff(x)
         inside = (dx > 0) & (x[1:] > x0) & (x[:-1] < x1)
         if inside.any():
@@ -140,44 +98,31 @@ def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[floa
     footprint = 2.0 * np.sqrt(np.maximum(2.0 * model.outside_radius * d - d * d, 0.0))
     lengths.append(footprint.min() if footprint.min() > 0 else model.outside_radius.min())
     length = float(min(lengths))
-    return max(STEP_TRAVEL_FRACTION * length / model.speed, 1e-6), length
+    speed = model.motion.max_speed(duration)  # the largest speed of the run
+    return max(STEP_TRAVEL_FRACTION * length / speed, 1e-6), length
 
 
 def build_model(scenario: Scenario, tire_model: str | None = None, aircraft: Aircraft | None = None,
                 runway: Runway | None = None, **model_options) -> AircraftModel:
-    """Load the scenario's aircraft and runway (once) and build the model."""
+    """Load the scenario's aircraft and runway (once) and build the model.
+
+    A run may start and end anywhere: beyond the profile's first and last
+    vertex the ground is level at the end vertex's elevation.
+    """
     from .scenario import check_start_conditions
 
     aircraft = aircraft or load_aircraft(scenario.aircraft)
     runway = runway or load_runway(scenario.runway)
-    check_start(scenario, aircraft, runway)
+    model_options.setdefault("motion", getattr(scenario, "motion", None))
     model = AircraftModel(aircraft, runway, tire_model or scenario.tire_model, scenario.speed,
                           scenario.start_x, **model_options)
     check_start_conditions(scenario, model)
     return model
 
 
-def check_start(scenario: Scenario, aircraft: Aircraft, runway: Runway) -> None:
-    """The gear must be on the profile at the start, and the nose gear at the end."""
-    nose = aircraft.nose_strut.x
-    sides = [runway.left] if runway.is_uniform else [runway.left, runway.right]
-    x_first = max(p.extent[0] for p in sides)  # the shorter side decides
-    x_last = min(p.extent[1] for p in sides)
-    behind = min(s.x for s in aircraft.struts) - nose
-    r = max(w.tire.outside_radius for w in aircraft.wheels)
-    where = scenario.where("start_x")
-    if scenario.start_x + behind - r < x_first:
-        raise InputError(f"the rearmost gear starts at runway x = {scenario.start_x + behind:.2f} m, before the "
-                         f"profile's first vertex at {x_first:.2f} m; start_x must be at least "
-                         f"{x_first - behind + r:.2f} m", **where)
-    end = scenario.start_x + scenario.speed * scenario.duration
-    if end + r > x_last:
-        raise InputError(f"the nose gear would reach runway x = {end:.2f} m, past the profile's last vertex at "
-                         f"{x_last:.2f} m; shorten the duration or start earlier", **where)
-
-
 def simulate(scenario: Scenario, *, tire_model: str | None = None, model: AircraftModel | None = None,
-             sinks=(), keep: bool = True, progress=None, integrator: str = "auto") -> RunResult:
+             sinks=(), keep: bool = True, progress=None, integrator="compiled",
+             criterion_g: float | None = None) -> RunResult:
     """Run a scenario.
 
     Parameters
@@ -193,229 +138,245 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     keep : bool
         Keep the outputs in memory (False for long runs that stream).
     progress : callable, optional
-        Called as ``progress(t, duration)`` as the run goes.
-    integrator : {'auto', 'compiled', 'scipy'}
-        'compiled': the fused compiled right-hand side and Dormand-Prince
-        stepper (:mod:`taxi_sim.compiled`); 'scipy': ``scipy.integrate.RK45``
-        on the numpy right-hand side (the reference); 'auto': compiled when
-        numba is there.
+        Called as ``progress(t, duration)`` at least every PROGRESS_INTERVAL s of wall time
+        while the integrator runs (even when no sample was written); a
+        KeyboardInterrupt raised there stops the run with finished sinks.
+    integrator : 'compiled' or a stepper class
+        The compiled Dormand-Prince stepper (:mod:`taxi_sim.kernels.dopri`);
+        tests pass a reference stepper class with the same interface.
+    criterion_g : float, optional
+        Ride-quality criterion [g] for the exceedances (default: the scenario's, else 0.4 g).
 
     Returns
     -------
     RunResult
         ``status`` is 'failed' with ``reason`` when the run stopped on a
         fault (the sinks are finished either way); KeyboardInterrupt finishes
-        the sinks as 'interrupted' and is re-raised.
+        the sinks as 'interrupted' and is re-raised; any other exception
+        finishes them as 'failed' with its text and is re-raised.
     """
-    from . import compiled
+    from .peaks import CRITERION_G, Exceedances
 
-    if integrator == "auto":
-        integrator = "compiled" if compiled.ENABLED and _jit_enabled() else "scipy"
-    if integrator not in ("compiled", "scipy"):
-        raise ValueError(f"integrator must be 'auto', 'compiled' or 'scipy', not {integrator!r}")
+    if integrator == "compiled":
+        stepper_class = CompiledStepper
+    elif isinstance(integrator, type):
+        stepper_class = integrator
+    else:
+        raise ValueError(f"integrator must be 'compiled' or a stepper class, not {integrator!r}")
     wall0 = time.perf_counter()
     model = model or build_model(scenario, tire_model)
-    c_load = time.process_time()
-    _load_tire_kernels(model)
     cpu0 = time.process_time()
     tr = trim(model)
     cpu_trim = time.process_time() - cpu0
-    load = cpu0 - c_load
     n = model.n
     y0 = np.concatenate([tr.position, np.zeros(n)])
-    max_step, length = step_bound(model, tr, scenario.duration)
+    duration = min(scenario.duration, getattr(model.motion, "end_time", np.inf))
+    max_step, length = step_bound(model, tr, duration)
     if scenario.max_step is not None:
         max_step = min(max_step, scenario.max_step)
+    crit = criterion_g if criterion_g is not None else getattr(scenario, "criterion", None) or CRITERION_G
     topics = topic_fields(model)
     metadata = run_metadata(scenario, model, tr, max_step, length)
-    metadata["scenario"]["integrator"] = integrator
-    for s in sinks:
-        s.start(model, tr, topics, metadata)
-
+    metadata["scenario"]["integrator"] = getattr(stepper_class, "NAME", stepper_class.__name__)
+    metadata["scenario"]["criterion_g"] = crit
+    metadata["scenario"]["end_s"] = duration
     rate = scenario.output_rate
-    n_samples = int(np.floor(scenario.duration * rate + 1e-9)) + 1
-    sample_t = np.arange(n_samples) / rate
-    kept = []
-    peaks = Peaks(model)
-    model.counters.rhs_evaluations = model.counters.tire_calls = model.counters.output_evaluations = 0
-    status, reason, fault = "ok", "", None
+    n_samples = float(np.floor(duration * rate + 1e-9)) + 1.0
+    kept, kept_t = [], []
+    events = Events(model)
+    exceed = Exceedances(model, crit)
+    model.counters.output_evaluations = 0
+    status, reason, fault, error = "ok", "", None, None
     written = 0
-    sink_cpu = [0.0]
+    sink_cpu = 0.0
     cpu_setup = time.process_time()
-    stepper = (_CompiledStepper if integrator == "compiled" else _ScipyStepper)(
-        model, tr, y0, scenario, max_step, sample_t)
-    cpu1 = time.process_time()
-    setup = cpu1 - cpu_setup + load
+    started = []
+    stepper = None
+
+    def finish_sinks(extra):
+        for s in started:
+            try:
+                s.finish(status, reason, extra)
+            except Exception:  # noqa: BLE001 - the first error is the one to report
+                if error is None:
+                    raise
+
     try:
-        for ts, Y, parts in stepper.batches():
-            out = assemble(model, tr.position, ts, Y, parts) if parts is not None else batch(model, tr.position, ts, Y)
-            written += len(ts)
-            _check_faults(model, ts, out)
-            out.pop("_surface_above_axle")
-            peaks.update(ts, out)
-            c_sink = time.process_time()
-            for s in sinks:
-                s.write(ts, out)
-            sink_cpu[0] += time.process_time() - c_sink
-            if keep:
-                kept.append(out)
-            if progress is not None:
-                progress(float(ts[-1]), scenario.duration)
+        stepper = stepper_class(model, tr, y0, scenario, max_step, rate, n_samples, duration)
+        cpu1 = time.process_time()
+        setup = cpu1 - cpu_setup
+        for s in sinks:
+            s.start(model, tr, topics, metadata)
+            started.append(s)
+        last_progress = time.perf_counter()
+        for ts, Y, forces, trace in stepper.batches():
+            exceed.feed(trace)
+            if ts is not None and len(ts):
+                out = assemble(model, tr.position, ts, Y, *forces)
+                written += len(ts)
+                _check_faults(model, ts, out)
+                out.pop("_surface_above_axle")
+                events.update(ts, out)
+                c_sink = time.process_time()
+                for s in sinks:
+                    s.write(ts, out)
+                sink_cpu += time.process_time() - c_sink
+                if keep:
+                    kept.append(out)
+                    kept_t.append(ts)
+            if progress is not None and time.perf_counter() - last_progress >= PROGRESS_INTERVAL / 2:
+                last_progress = time.perf_counter()
+                progress(float(stepper.t), duration)
+        if progress is not None:
+            progress(float(stepper.t), duration)
     except SimulationError as exc:
         status, reason, fault = "failed", str(exc), exc
     except KeyboardInterrupt as exc:
-        status, reason = "interrupted", getattr(exc, "reason", "interrupted by the user (SIGINT)")
-        stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu[0])
-        stats["setup_cpu_s"] = setup
-        for s in sinks:
-            s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
-        raise
-    stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu[0])
+        status, reason, error = "interrupted", getattr(exc, "reason", "interrupted by the user (SIGINT)"), exc
+    except BaseException as exc:  # noqa: BLE001 - finish the file, then re-raise
+        status, reason, error = "failed", f"{type(exc).__name__}: {exc}", exc
+        if isinstance(exc, TaxiSimError):
+            fault = exc
+    cpu1 = locals().get("cpu1", time.process_time())
+    setup = locals().get("setup", 0.0)
+    stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu)
     stats["setup_cpu_s"] = setup
-    for s in sinks:
-        s.finish(status, reason, {"stats": stats, "peaks": peaks.as_dict()})
-    times, outs = _concat(kept, sample_t[:written]) if keep else (sample_t[:written], {})
-    result = RunResult(scenario, model, tr, times, outs, stats, peaks.as_dict(), status, reason, metadata)
-    result.fault = fault
+    if fault is not None and getattr(fault, "time", None) is not None:
+        stats["t_end_s"] = min(stats["t_end_s"], float(fault.time))
+    pk = _peaks(model, stepper, events)
+    ex = exceed.finish()
+    finish_sinks({"stats": stats, "peaks": pk, "exceedances": ex, "criterion_g": crit})
+    if error is not None:
+        raise error
+    times, outs = _concat(kept, kept_t)
+    result = RunResult(times=times, topics=outs, metadata=metadata, status=status, reason=reason, peaks=pk,
+                       stats=stats, scenario=scenario, model=model, trim=tr, fault=fault, exceedances=ex,
+                       _exceed=exceed)
     return result
 
 
-def _load_tire_kernels(model) -> None:
-    """One call of the tire model, so that loading its compiled code is not counted as trim."""
-    _, px, pz, tires = model._groups[0]
-    tires.evaluate(px, pz, np.zeros(len(tires)), np.full(len(tires), 1e3))
+#: Longest wall time [s] between two calls of ``progress`` while the integrator runs.
+PROGRESS_INTERVAL = 0.25
 
 
-def _jit_enabled() -> bool:
-    from .tire import kernels
+def _peaks(model, stepper, events):
+    from . import peaks
 
-    return kernels.ENABLED
-
-
-class _ScipyStepper:
-    """scipy.integrate.RK45 stepping the numpy right-hand side (the reference path)."""
-
-    def __init__(self, model, tr, y0, scenario, max_step, sample_t):
-        self.model, self.y0, self.sample_t = model, y0, sample_t
-        self.scenario, self.max_step = scenario, max_step
-        self.steps = 0
-        self.t = 0.0
-
-    def batches(self):
-        sc = self.scenario
-        solver = RK45(self.model.rhs, 0.0, self.y0, sc.duration, max_step=self.max_step, rtol=sc.rtol,
-                      atol=sc.atol)
-        yield self.sample_t[:1], self.y0[None, :].copy(), None
-        k = 1
-        while solver.status == "running":
-            msg = solver.step()
-            self.steps += 1
-            self.t = solver.t
-            if solver.status == "failed":
-                raise SimulationError(f"the integrator failed: {msg}", time=solver.t)
-            if not np.all(np.isfinite(solver.y)):
-                raise SimulationError("the state became non-finite (diverging)", time=solver.t,
-                                      component=_bad_component(self.model, solver.y))
-            end = len(self.sample_t) if solver.status == "finished" else \
-                int(np.searchsorted(self.sample_t, solver.t, side="right"))
-            if end > k:
-                ts = self.sample_t[k:end]
-                yield ts, np.asarray(solver.dense_output()(ts)).T.reshape(len(ts), -1), None
-                k = end
-
-    def counts(self):
-        c = self.model.counters
-        return self.steps, c.rhs_evaluations, c.tire_calls
+    if stepper is None or getattr(stepper, "pk_val", None) is None:
+        return {"stations_accel_g": {}, "stations": {}, "struts": {}, "wheels": {}, "events": []}
+    return peaks.build(model, stepper.pk_val, stepper.pk_t, stepper.pk_aux, events.items)
 
 
-class _CompiledStepper:
-    """The compiled Dormand-Prince stepper on the fused right-hand side (taxi_sim.compiled)."""
+class CompiledStepper:
+    """The compiled Dormand-Prince stepper on the fused right-hand side (taxi_sim.kernels).
 
+    ``batches()`` yields (sample times, states, (acc, wheel rows, strut rows), trace chunk)
+    after each chunk of steps; chunks are bounded by samples, steps and
+    (through the step count, adapted to the measured speed) by wall time.
+    """
+
+    NAME = "compiled"
     CHUNK_SAMPLES = 250
     CHUNK_STEPS = 200
+    TRACE_ROWS = 8192
 
-    def __init__(self, model, tr, y0, scenario, max_step, sample_t):
+    def __init__(self, model, tr, y0, scenario, max_step, rate, n_samples, duration):
         from . import compiled
+        from .kernels import dopri
+        from .peaks import judged_indices, quantity_tolerances
+        from .kernels.airframe import q_offsets, quantities
 
-        self.c = compiled
-        self.model, self.sample_t, self.scenario, self.max_step = model, sample_t, scenario, max_step
-        self.P = compiled.pack(model)
+        self.c, self.d = compiled, dopri
+        self.model, self.scenario, self.max_step = model, scenario, max_step
+        self.rate, self.n_samples, self.duration = float(rate), float(n_samples), float(duration)
+        self.P = compiled.pack(model, duration)
         self.y = y0.copy()
         self.f = np.empty_like(y0)
-        self.wbuf = np.empty((compiled.N_ROWS, model.n_wheels))
-        self.sbuf = np.empty((len(compiled.STRUT_ROWS), model.n_struts))
+        self.wbuf = np.empty((compiled.N_WHEEL_ROWS, model.n_wheels))
+        self.sbuf = np.empty((compiled.N_STRUT_ROWS, model.n_struts))
         self.K = np.empty((7, len(y0)))
-        self.counters = np.zeros(3, dtype=np.int64)
+        self.counts = np.zeros(dopri.N_COUNTS, dtype=np.int64)
         self.t = 0.0
-        self._load()
+        _, nq = q_offsets(len(model.station_names), model.n_struts, model.n_wheels)
+        self.V = np.zeros((5, nq))
+        self.pk_val = np.full((2, nq), -np.inf)
+        self.pk_t = np.zeros((2, nq))
+        self.pk_aux = np.zeros((2, nq))
+        self.qtol = quantity_tolerances(model)
+        self.judge = np.array(judged_indices(model), dtype=np.int64)
+        self.trace = np.empty((self.TRACE_ROWS, 1 + len(self.judge)))
+        self._quantities = quantities
 
-    def _load(self):
-        """Call each compiled function once on the real arguments (loads the cached code, or compiles)."""
-        c, sc = self.c, self.scenario
-        y, f = self.y.copy(), np.empty_like(self.y)
-        c.rhs(0.0, y, self.P, f, self.wbuf, self.sbuf)
-        c.initial_step(0.0, y, f, sc.duration, self.max_step, sc.rtol, sc.atol, self.P, self.wbuf, self.sbuf)
-        Y = np.empty((2, len(y)))
-        c.dopri5(0.0, y, f, 1e-6, sc.duration, sc.rtol, sc.atol, self.max_step, self.P, self.sample_t, 1, Y, 1, 0,
-                 np.zeros(3, dtype=np.int64), self.wbuf, self.sbuf, self.K, c.DP_A, c.DP_B, c.DP_C, c.DP_E, c.DP_P)
-        c.batch_outputs(self.sample_t[:1], y[None, :], self.P, np.empty((1, self.model.n)),
-                        np.empty((1, c.N_ROWS, self.model.n_wheels)),
-                        np.empty((1, len(c.STRUT_ROWS), self.model.n_struts)))
+    def _start(self):
+        """State derivative, starting step, and the peaks and trace at t = 0."""
+        c, d, sc = self.c, self.d, self.scenario
+        calls = self.counts[d.C_TIRE_CALLS:d.C_TIRE_CALLS + 1]
+        c.airframe.rhs(0.0, self.y, self.P, self.f, self.wbuf, self.sbuf, calls)
+        self.counts[d.C_EVALS] += 1
+        Q = np.empty(self.V.shape[1])
+        R = np.empty(len(self.model.station_names))
+        self._quantities(self.P, self.f[self.model.n:], self.wbuf, self.sbuf, Q, R)
+        self.V[0] = Q
+        n = d.record(0.0, Q, R, self.pk_val, self.pk_t, self.pk_aux, self.judge, self.trace, 0)
+        h = d.initial_step(0.0, self.y, self.f, self.duration, self.max_step, sc.rtol, sc.atol, self.P,
+                           self.wbuf, self.sbuf, self.counts)
+        return h, self.trace[:n].copy()
 
     def batches(self):
-        c, sc, m = self.c, self.scenario, self.model
-        c.rhs(0.0, self.y, self.P, self.f, self.wbuf, self.sbuf)
-        h = c.initial_step(0.0, self.y, self.f, sc.duration, self.max_step, sc.rtol, sc.atol, self.P,
-                           self.wbuf, self.sbuf)
-        self.counters[1] = 2
-        yield self._parts(self.sample_t[:1], self.y[None, :].copy())
-        per_step = int(np.ceil(self.max_step * sc.output_rate)) + 2
+        d, sc, m = self.d, self.scenario, self.model
+        h, trace0 = self._start()
+        t0 = np.zeros(1)
+        Y0 = self.y[None, :].copy()
+        yield t0, Y0, self.c.evaluate(self.P, t0, Y0), trace0
+        per_step = int(min(np.ceil(self.max_step * self.rate), 1e6)) + 2
         Y = np.empty((self.CHUNK_SAMPLES + per_step, len(self.y)))
-        k, status, t = 1, 0, 0.0
-        while status == 0:
-            t, h, k_new, written, status = c.dopri5(
-                t, self.y, self.f, h, sc.duration, sc.rtol, sc.atol, self.max_step, self.P, self.sample_t, k, Y,
-                self.CHUNK_SAMPLES, self.CHUNK_STEPS, self.counters, self.wbuf, self.sbuf, self.K, c.DP_A, c.DP_B,
-                c.DP_C, c.DP_E, c.DP_P)
+        T = np.empty(len(Y))
+        k, status, t = 1.0, d.MORE, 0.0
+        steps = 20
+        while status == d.MORE:
+            w0 = time.perf_counter()
+            t, h, k, written, n_trace, status = d.dopri5(
+                t, self.y, self.f, h, self.duration, sc.rtol, sc.atol, self.max_step, self.P, self.rate, k,
+                self.n_samples, Y, T, self.CHUNK_SAMPLES, steps, self.counts, self.wbuf, self.sbuf, self.K,
+                d.DP_A, d.DP_B, d.DP_C, d.DP_E, d.DP_P, self.V, self.pk_val, self.pk_t, self.pk_aux, self.qtol,
+                self.judge, self.trace)
+            took = time.perf_counter() - w0
+            # aim at chunks of a tenth of the progress interval
+            steps = int(min(max(steps * (0.1 * PROGRESS_INTERVAL) / max(took, 1e-6), 1), self.CHUNK_STEPS * 50))
             self.t = t
-            if written:
-                yield self._parts(self.sample_t[k:k_new], Y[:written].copy())
-            k = k_new
-            if status == -1:
+            ts = T[:written].copy()
+            Ys = Y[:written].copy()
+            yield (ts, Ys, self.c.evaluate(self.P, ts, Ys) if written else None, self.trace[:n_trace].copy())
+            if status == d.STEP_TOO_SMALL:
                 raise SimulationError("the step size fell below the smallest step the time can resolve", time=t)
-            if status == -2:
+            if status == d.COLLAPSED:
+                raise SimulationError(
+                    f"the step size collapsed: {d.COLLAPSED_STEPS} steps in a row below "
+                    f"{d.COLLAPSED_STEP_FRACTION:g} of the step bound ({h:.3g} s at the end); the equations are "
+                    "too stiff to integrate (a unit slip in the aircraft file, e.g. a tiny orifice_area?)", time=t)
+            if status == d.NON_FINITE:
                 raise SimulationError("the state became non-finite (diverging)", time=t,
                                       component=_bad_component(m, np.where(np.isfinite(self.y), self.y, np.nan)))
 
-    def _parts(self, ts, Y):
-        c, m = self.c, self.model
-        B = len(ts)
-        acc = np.empty((B, m.n))
-        w = np.empty((B, c.N_ROWS, m.n_wheels))
-        s = np.empty((B, len(c.STRUT_ROWS), m.n_struts))
-        c.batch_outputs(ts, Y, self.P, acc, w, s)
-        from .tire.loads import TireLoads
-
-        rows = [w[:, k, :] for k in range(c.N_ROWS)]
-        tire = TireLoads(*(r.ravel() for r in rows[:9]), rows[9].ravel() > 0.5, rows[10].ravel() > 0.5)
-        parts = {name: s[:, i, :] for i, name in enumerate(c.STRUT_ROWS)}
-        parts.update(wheel_x=(m.start_x + m.speed * ts)[:, None] + m.wheel_offset_x, wheel_z=Y[:, m.n_air:m.n][:, m.wheel_strut],
-                     tire=tire, tire_vertical=rows[0], tire_drag=rows[1], station_accel=acc[:, :m.n_air] @ m.S.T)
-        m.counters.output_evaluations += B
-        return ts, Y, parts
-
-    def counts(self):
-        steps, evals = int(self.counters[0]), int(self.counters[1])
-        return steps, evals, evals * self.model.n_wheels
+    def counts_(self):
+        d = self.d
+        return int(self.counts[d.C_STEPS]), int(self.counts[d.C_EVALS]), int(self.counts[d.C_TIRE_CALLS])
 
 
 def _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu=0.0):
-    steps, evals, tire_calls = stepper.counts()
+    steps, evals, tire_calls = stepper.counts_() if stepper is not None else (0, 0, 0)
+    extra = {}
+    if stepper is not None and hasattr(stepper, "d"):
+        d = stepper.d
+        extra = {"rejected_steps": int(stepper.counts[d.C_REJECTED]),
+                 "peak_evaluations": int(stepper.counts[d.C_PEAK_EVALS]),
+                 "peak_tire_calls": int(stepper.counts[d.C_PEAK_TIRE_CALLS])}
     cpu = time.process_time() - cpu1
     return {"steps": steps, "rhs_evaluations": evals, "tire_calls": tire_calls,
-            "output_samples": written, "output_samples_planned": n_samples,
-            "cpu_s": cpu - sink_cpu, "output_writing_cpu_s": sink_cpu, "trim_cpu_s": cpu_trim, "wall_s": time.perf_counter() - wall0,
-            "max_step_s": max_step, "step_length_m": length, "t_end_s": float(stepper.t)}
+            "output_samples": written, "output_samples_planned": float(n_samples),
+            "cpu_s": cpu - sink_cpu, "output_writing_cpu_s": sink_cpu, "trim_cpu_s": cpu_trim,
+            "wall_s": time.perf_counter() - wall0, "max_step_s": max_step, "step_length_m": length,
+            "t_end_s": float(stepper.t) if stepper is not None else 0.0, **extra}
 
 
 #: Limits past which a run stops with a fault.
@@ -455,13 +416,13 @@ def _bad_component(model, y):
     return names[int(bad[0])] if bad.size else None
 
 
-def _concat(kept, times):
+def _concat(kept, kept_t):
     if not kept:
-        return times, {}
+        return np.zeros(0), {}
     out = {}
     for topic in kept[0]:
         out[topic] = {f: np.concatenate([k[topic][f] for k in kept]) for f in kept[0][topic]}
-    return times, out
+    return np.concatenate(kept_t), out
 
 
 def run_metadata(scenario, model, tr, max_step, length) -> dict:

@@ -1,4 +1,7 @@
-"""Static equilibrium at the start position (taxi lift included)."""
+"""Static equilibrium at the start position and speed (taxi lift included).
+
+Trim solves the compiled forces the run integrates (:mod:`taxi_sim.kernels.airframe`).
+"""
 
 from __future__ import annotations
 
@@ -8,7 +11,11 @@ import numpy as np
 from scipy.optimize import root
 
 from .aircraft import G0
+from .compiled import evaluate, pack
 from .errors import SimulationError
+from .kernels import airframe as kf
+from .kernels import strut as strut_law
+from .kernels.tire import DEFLECTION
 
 
 @dataclass
@@ -76,28 +83,31 @@ def trim(model, t: float = 0.0) -> Trim:
     guess = model.parked_position.copy()
     guess[model.n_air:] += ground
     guess[0] += ground.mean()
-    zero = np.zeros((1, n))
     scale = np.concatenate([[G0, 1.0, 1.0], np.ones(model.n_modes), np.full(model.n_struts, G0)])
+    P = pack(model)
     tt = np.array([t])
+    state = np.zeros((1, 2 * n))
 
     def residual(p):
-        return model.evaluate(tt, p[None, :], zero, count=False)[0] / scale
+        state[0, :n] = p
+        return evaluate(P, tt, state)[0][0] / scale
 
     sol = root(residual, guess, method="hybr", options={"xtol": 1e-13, "maxfev": 2000})
-    acc, parts = model.evaluate(tt, sol.x[None, :], zero, details=True, count=False)
+    state[0, :n] = sol.x
+    acc, w, s = evaluate(P, tt, state)
+    acc, w, s = acc[0], w[0], s[0]
     res = float(np.abs(acc).max())
     if not np.all(np.isfinite(sol.x)) or res > 1e-6:
         raise SimulationError(f"no static equilibrium found at the start position (largest residual "
                               f"acceleration {res:.3g}); the aircraft cannot stand there", time=t, component="trim")
-    stroke = parts["stroke"][0]
-    area = model.strut.piston_area
+    area = model.SP[strut_law.AREA]
     nose = model.strut_names.index(model.aircraft.nose_strut.name)
-    tire_v = parts["tire_vertical"][0]
+    tire_v = w[0].copy()
     nose_load = tire_v[model.wheel_strut == nose].sum()
-    return Trim(position=sol.x, residual=res, strut_force=parts["strut_force"][0], stroke=stroke,
-                air_pressure=parts["air_force"][0] / area, tire_vertical=tire_v,
-                tire_deflection=np.asarray(parts["tire"].deflection).reshape(1, -1)[0], lift=model.lift,
-                nose_share=float(nose_load / tire_v.sum()), pitch=float(sol.x[1]), roll=float(sol.x[2]),
+    lift = float(kf.aero_loads(P.air, float(model.motion.speed(t)))[0])
+    return Trim(position=sol.x, residual=res, strut_force=s[kf.R_FORCE].copy(), stroke=s[kf.R_STROKE].copy(),
+                air_pressure=s[kf.R_AIR] / area, tire_vertical=tire_v, tire_deflection=w[DEFLECTION].copy(),
+                lift=lift, nose_share=float(nose_load / tire_v.sum()), pitch=float(sol.x[1]), roll=float(sol.x[2]),
                 cg_height=float(sol.x[0]))
 
 

@@ -449,14 +449,13 @@ def test_bad_scenario_file(capsys, tmp_path, case, command):
 
 
 @pytest.mark.parametrize("command", ["check", "run"])
-@pytest.mark.parametrize("start_x, needle", [("1 m", "before the profile's first vertex"),
-                                              ("2995 m", "past the profile's last vertex")])
-def test_start_position_off_the_profile(capsys, tmp_path, command, start_x, needle):
+@pytest.mark.parametrize("start_x", ["1 m", "2995 m"])
+def test_start_position_off_the_profile_is_level_ground(capsys, tmp_path, command, start_x):
+    """Issue 12.1: beyond the profile's ends the ground is level; a run may start anywhere."""
     inputs = Inputs(tmp_path)
     bad = inputs.edit("scenario", "start_x: 100 m", f"start_x: {start_x}")
     rc, out, err = run_cli(capsys, *inputs.commands(bad)[command])
-    assert_one_line_error(rc, out, err, f"{bad.name}", "start_x: ", needle)
-    no_mcap_left(tmp_path)
+    assert rc == 0, err
 
 
 def test_scenario_lines_are_kept_for_later_checks(tmp_path):

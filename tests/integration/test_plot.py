@@ -200,7 +200,7 @@ def test_signals_patterns_over_topics_and_fields(runs, tmp_path):
     assert len(info["panels"]) == 1 and info["lines"] == 3 + 6
     # one topic, every field of a kind: a panel per field
     info = plot_runs([run], tmp_path / "b.png", signals=["/stations.*"])
-    assert len(info["panels"]) == 2   # pilot_accel_g, cg_accel_g of the tricycle
+    assert len(info["panels"]) == 6   # pilot and cg: total, rigid and elastic accel_g of the tricycle
     # a field matched by two patterns is drawn once; a boolean field in 0/1
     info = plot_runs([run], tmp_path / "c.png", signals=["/wheel/nose-*.in_contact", "/wheel/nose-l.in_contact"])
     assert len(info["panels"]) == 1 and info["lines"] == 2 and info["ylabels"] == ["In contact [0/1]"]

@@ -97,8 +97,6 @@ def test_cli_run_subprocess_exit_codes(tmp_path):
     (("speed: 60 kn", "speed: 60 in"), "speed"),
     (("duration: 0.5 s", "duration: 0.5 m"), "duration"),
     (("tire_model: pneumatic", "tire_model: pnuematic"), "tire_model"),
-    (("start_x: 100 m", "start_x: 1 m"), "start_x"),
-    (("start_x: 100 m", "start_x: 2995 m"), "start_x"),
     (("aircraft: tricycle.yaml", "aircraft: nothere.yaml"), "aircraft"),
     (("duration: 0.5 s", "duraton: 0.5 s"), "duraton"),
     (("output: {rate: 200 Hz}", "output: {rate: 0 Hz}"), "rate"),

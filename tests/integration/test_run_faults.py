@@ -4,6 +4,7 @@ from pathlib import Path
 
 import pytest
 
+from oracles.scipy_stepper import ScipyStepper
 from taxi_sim import load_scenario, read_mcap, simulate
 from taxi_sim.sinks import McapSink
 
@@ -17,7 +18,7 @@ def runway(tmp_path, step_in):
     return p
 
 
-@pytest.mark.parametrize("integrator", ["compiled", "scipy"])
+@pytest.mark.parametrize("integrator", ["compiled", ScipyStepper])
 def test_a_wall_above_the_axle_stops_the_run(tmp_path, integrator):
     sc = load_scenario(DATA / "scenario-bump.yaml").with_(runway=runway(tmp_path, 40), output_rate=500.0)
     out = tmp_path / "wall.mcap"

@@ -76,16 +76,16 @@ def test_same_rows_with_one_worker_two_workers_and_dask(tmp_path, capsys, cluste
 
 
 def test_a_failing_case_does_not_stop_the_others(tmp_path, capsys):
-    # the first case starts 1 m before the profile's end: bad input for that case only
+    # the first case is so fast that the taxi lift exceeds the weight: bad input for that case only
     path = tmp_path / "fail.yaml"
-    path.write_text(f"base: {BASE.as_posix()}\naxes:\n  start_x: ['499 m', '98 m']\n  tire_model: [spring]\n"
+    path.write_text(f"base: {BASE.as_posix()}\naxes:\n  speed: ['400 kn', '60 kn']\n  tire_model: [spring]\n"
                     "duration: 0.3 s\noutput: {rate: 100 Hz}\n")
     rc, out, err = sweep(capsys, path, "--out", tmp_path / "out", "--workers", "1")
     assert rc == 1
     assert "1 failed" in out and "FAILED" in err
     first, second = rows(tmp_path / "out")
-    assert first["status"] == "failed" and "past the profile's last vertex" in first["error"]
-    assert first["start_x_m"] == "499.0" and first["peak_pilot_accel_g"] == ""
+    assert first["status"] == "failed" and "the aircraft would fly" in first["error"]
+    assert first["peak_pilot_accel_g"] == ""
     assert second["status"] == "ok" and second["error"] == "" and float(second["cpu_s"]) > 0
     # a re-run tries the failed case again and keeps the finished one
     rc, out, err = sweep(capsys, path, "--out", tmp_path / "out", "--workers", "1")

@@ -6,11 +6,12 @@ import numpy as np
 import pytest
 from scipy.integrate import RK45
 
+from oracles import model_numpy
+from oracles.scipy_stepper import ScipyStepper
 from taxi_sim import compiled, load_scenario, simulate
+from taxi_sim.kernels import airframe, dopri
 from taxi_sim.simulation import build_model
 from taxi_sim.trim import trim
-
-pytestmark = pytest.mark.skipif(not compiled.ENABLED, reason="numba not available")
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
@@ -18,11 +19,11 @@ rng = np.random.default_rng(11)
 
 
 def test_method_coefficients_are_scipys_rk45():
-    np.testing.assert_array_equal(compiled.DP_C, RK45.C)
-    np.testing.assert_array_equal(compiled.DP_A, RK45.A)
-    np.testing.assert_array_equal(compiled.DP_B, RK45.B)
-    np.testing.assert_array_equal(compiled.DP_E, RK45.E)
-    np.testing.assert_array_equal(compiled.DP_P, RK45.P)
+    np.testing.assert_array_equal(dopri.DP_C, RK45.C)
+    np.testing.assert_array_equal(dopri.DP_A, RK45.A)
+    np.testing.assert_array_equal(dopri.DP_B, RK45.B)
+    np.testing.assert_array_equal(dopri.DP_E, RK45.E)
+    np.testing.assert_array_equal(dopri.DP_P, RK45.P)
 
 
 @pytest.mark.parametrize("tire_model", ["pneumatic", "spring"])
@@ -37,17 +38,27 @@ def test_fused_forces_equal_the_numpy_model(tire_model, runway):
         [[0.03, 0.01, 0.01], np.full(model.n_modes, 0.02), np.full(model.n_struts, 0.03)])
     vel = rng.normal(0, 0.3, (B, model.n))
     t = rng.uniform(0, 0.2, B)
-    acc_ref, parts = model.evaluate(t, pos, vel, details=True)
-    acc = np.empty((B, model.n))
-    w = np.empty((B, compiled.N_ROWS, model.n_wheels))
-    s = np.empty((B, len(compiled.STRUT_ROWS), model.n_struts))
-    compiled.batch_outputs(t, np.hstack([pos, vel]), P, acc, w, s)
+    acc_ref, parts = model_numpy.evaluate(model, t, pos, vel, details=True)
+    acc, w, s = compiled.evaluate(P, t, np.hstack([pos, vel]))
     np.testing.assert_allclose(acc, acc_ref, rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(w[:, 0, :], parts["tire_vertical"], rtol=1e-10, atol=1e-6)
     np.testing.assert_allclose(w[:, 1, :], parts["tire_drag"], rtol=1e-10, atol=1e-6)
-    for i, name in enumerate(compiled.STRUT_ROWS):
+    for i, name in enumerate(airframe.STRUT_ROWS[:7]):
         np.testing.assert_allclose(s[:, i, :], parts[name], rtol=1e-10, atol=1e-6, err_msg=name)
     assert (parts["tire_vertical"] > 0).sum() > B  # the states do load the tires
+
+
+def test_tire_calls_are_counted_where_the_tire_is_called():
+    """The counter is incremented inside the compiled loop, once per wheel call: a model with one wheel
+    removed from the count would differ, and outputs (batch_forces) do not count."""
+    sc = load_scenario(DATA / "scenario-bump.yaml").with_(duration=0.2)
+    r = simulate(sc)
+    f = compiled.rhs_function(compiled.pack(r.model))
+    for k in range(5):
+        f(0.0, np.concatenate([r.trim.position, np.zeros(r.model.n)]))
+    assert f.calls[0] == 5 * r.model.n_wheels
+    assert r.stats["tire_calls"] > 0 and r.stats["tire_calls"] % r.model.n_wheels == 0
+    assert r.stats["tire_calls"] // r.model.n_wheels == r.stats["rhs_evaluations"]
 
 
 def test_compiled_stepper_takes_scipys_steps():
@@ -55,26 +66,30 @@ def test_compiled_stepper_takes_scipys_steps():
     sc = load_scenario(DATA / "scenario-bump.yaml").with_(duration=0.6)
     model = build_model(sc, "pneumatic")
     tr = trim(model)
+    P = compiled.pack(model, sc.duration)
     y0 = np.concatenate([tr.position, np.zeros(model.n)])
-    solver = RK45(model.rhs, 0.0, y0, sc.duration, max_step=0.004, rtol=sc.rtol, atol=sc.atol)
+    solver = RK45(compiled.rhs_function(P), 0.0, y0, sc.duration, max_step=0.004, rtol=sc.rtol, atol=sc.atol)
     ref_t = []
     while solver.status == "running" and len(ref_t) < 60:
         solver.step()
         ref_t.append(solver.t)
-    P = compiled.pack(model)
     y, f = y0.copy(), np.empty_like(y0)
-    wb = np.empty((compiled.N_ROWS, model.n_wheels))
-    sb = np.empty((len(compiled.STRUT_ROWS), model.n_struts))
-    compiled.rhs(0.0, y, P, f, wb, sb)
-    h = compiled.initial_step(0.0, y, f, sc.duration, 0.004, sc.rtol, sc.atol, P, wb, sb)
+    wb = np.empty((airframe.N_WHEEL_ROWS, model.n_wheels))
+    sb = np.empty((airframe.N_STRUT_ROWS, model.n_struts))
+    counts = np.zeros(dopri.N_COUNTS, dtype=np.int64)
+    airframe.rhs(0.0, y, P, f, wb, sb, counts[3:4])
+    h = dopri.initial_step(0.0, y, f, sc.duration, 0.004, sc.rtol, sc.atol, P, wb, sb, counts)
+    nq = airframe.q_offsets(len(model.station_names), model.n_struts, model.n_wheels)[1]
+    V, pv, pt, pa = np.zeros((5, nq)), np.full((2, nq), -np.inf), np.zeros((2, nq)), np.zeros((2, nq))
     got_t = []
     t = 0.0
-    counts = np.zeros(3, dtype=np.int64)
     Y = np.empty((10, model.n * 2))
+    T = np.empty(10)
     for _ in range(60):
-        t, h, _, _, status = compiled.dopri5(t, y, f, h, sc.duration, sc.rtol, sc.atol, 0.004, P, np.array([]), 0, Y,
-                                             1, 1, counts, wb, sb, np.empty((7, 2 * model.n)), compiled.DP_A,
-                                             compiled.DP_B, compiled.DP_C, compiled.DP_E, compiled.DP_P)
+        t, h, _, _, _, status = dopri.dopri5(
+            t, y, f, h, sc.duration, sc.rtol, sc.atol, 0.004, P, 1.0, 1.0, 0.0, Y, T, 1, 1, counts, wb, sb,
+            np.empty((7, 2 * model.n)), dopri.DP_A, dopri.DP_B, dopri.DP_C, dopri.DP_E, dopri.DP_P, V, pv, pt, pa,
+            np.full(nq, 1e300), np.zeros(0, dtype=np.int64), np.empty((100, 1)))
         got_t.append(t)
     np.testing.assert_allclose(got_t, ref_t, rtol=1e-9)
     np.testing.assert_allclose(y, solver.y, rtol=1e-7, atol=1e-9)
@@ -83,12 +98,12 @@ def test_compiled_stepper_takes_scipys_steps():
 @pytest.mark.parametrize("tire_model", ["pneumatic", "spring"])
 def test_compiled_and_scipy_runs_agree_within_tolerance(tire_model):
     sc = load_scenario(DATA / "scenario-bump.yaml").with_(output_rate=500.0)
-    a = simulate(sc, tire_model=tire_model, integrator="scipy")
+    a = simulate(sc, tire_model=tire_model, integrator=ScipyStepper)
     b = simulate(sc, tire_model=tire_model, integrator="compiled")
     np.testing.assert_allclose(a["/stations"]["pilot_accel_g"], b["/stations"]["pilot_accel_g"], atol=2e-4)
     np.testing.assert_allclose(a["/strut/nose"]["force_N"], b["/strut/nose"]["force_N"], rtol=1e-4, atol=20.0)
-    assert a.peaks["struts"]["main-left"]["max_vertical_N"] == pytest.approx(
-        b.peaks["struts"]["main-left"]["max_vertical_N"], rel=1e-5)
+    assert a["/strut/main-left"]["vertical_load_N"].max() == pytest.approx(
+        b["/strut/main-left"]["vertical_load_N"].max(), rel=1e-5)
 
 
 def test_simplified_profile_is_the_same_surface_within_a_micrometre():

@@ -1,13 +1,13 @@
-"""The compiled tire kernels against the numpy reference kernels."""
+"""The compiled tire kernels against the numpy reference kernels (tests/oracles)."""
 
 import numpy as np
 import pytest
 
-from taxi_sim.tire import PneumaticTire, SpringTire, TireParameters, kernels
+from oracles.tire_pneumatic import pneumatic_loads
+from oracles.tire_spring import spring_loads
+from taxi_sim.tire import PneumaticTire, SpringTire, TireParameters
 from taxi_sim.tire.pneumatic import PneumaticTireSet
 from taxi_sim.tire.spring import SpringTireSet
-
-pytestmark = pytest.mark.skipif(not kernels.ENABLED, reason="numba not available or TAXI_SIM_JIT=0")
 
 C130 = TireParameters.c130()
 NOSE = TireParameters(0.508, 9.65e5, 1.0e5, 0.24, 2.9e5, 0.25, 3.3e5, name="nose")
@@ -28,8 +28,8 @@ def test_pneumatic_kernel_equals_reference(seed):
     tires = [PneumaticTire(C130), PneumaticTire(NOSE)] * 100
     xs = rng.uniform(-4, 4, 200)
     zs = np.array([t.outside_radius for t in tires]) - rng.uniform(-0.05, 0.4, 200)
-    fast = PneumaticTireSet(tires, jit=True).evaluate(px, pz, xs, zs)
-    ref = PneumaticTireSet(tires, jit=False).evaluate(px, pz, xs, zs)
+    fast = PneumaticTireSet(tires).evaluate(px, pz, xs, zs)
+    ref = pneumatic_loads(PneumaticTireSet(tires), px, pz, xs, zs)
     assert ref.in_contact.sum() > 50 and (ref.bottoming_vertical > 0).sum() > 5
     for field in ref._fields:
         np.testing.assert_allclose(getattr(fast, field), getattr(ref, field), rtol=1e-11, atol=1e-9, err_msg=field)
@@ -40,7 +40,7 @@ def test_spring_kernel_equals_reference():
     tires = [SpringTire(C130), SpringTire(NOSE)] * 50
     xs = rng.uniform(-4, 4, 100)
     zs = np.array([t.outside_radius for t in tires]) - rng.uniform(-0.05, 0.4, 100)
-    fast = SpringTireSet(tires, jit=True).evaluate(px, pz, xs, zs)
-    ref = SpringTireSet(tires, jit=False).evaluate(px, pz, xs, zs)
+    fast = SpringTireSet(tires).evaluate(px, pz, xs, zs)
+    ref = spring_loads(SpringTireSet(tires), px, pz, xs, zs)
     for field in ref._fields:
         np.testing.assert_allclose(getattr(fast, field), getattr(ref, field), rtol=1e-12, atol=1e-9, err_msg=field)

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from oracles import model_numpy
 from taxi_sim import load_scenario, simulate
 from taxi_sim.aircraft import G0
 from taxi_sim.simulation import build_model
@@ -85,7 +86,7 @@ def test_energy_conserved_with_damping_and_aero_off(tire_model):
     y0[model.n + 2] = 0.01        # roll rate
     y0[model.n + 3] = 0.05        # first mode
     t, Y = _free_response(model, y0, 2.0)
-    e = model.energy(Y)
+    e = model_numpy.energy(model, Y)
     kinetic0 = 0.5 * (y0[model.n:model.n + model.n_air] ** 2 * model.mass_air).sum()
     assert np.abs(e - e[0]).max() < 1e-4 * kinetic0
     # and the motion is not trivial: energy moves between kinetic and potential
@@ -99,7 +100,7 @@ def test_energy_decays_with_damping_on():
     y0 = np.concatenate([tr.position, np.zeros(model.n)])
     y0[model.n] = 0.15
     t, Y = _free_response(model, y0, 2.0, rtol=1e-9, atol=1e-11, n=401)
-    e = model.energy(Y)
+    e = model_numpy.energy(model, Y)
     assert np.all(np.diff(e) < 1e-6 * abs(e[0]))  # never increases
     assert e[-1] < e[0] - 0.05 * 0.5 * model.mass_air[0] * 0.15 ** 2  # quadratic orifice damping is weak at low rates
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..peaks import CRITERION_G, CRITERION_SOURCE
 from ..units import display
 
-COMFORT_G = 0.4
+COMFORT_G = CRITERION_G
 
 
 def _force(v, units):
@@ -26,15 +27,28 @@ def run_summary(result, output_path=None, units: str = "us") -> str:
     lines = []
     lines.append(f"taxi-sim run: {sc.name} ({m.tire_model} tire model), {sc.speed * speed_f:.1f} {speed_label}, "
                  f"{sc.duration:.2f} s, runway {m.runway.name}")
-    weight = m.aircraft.mass * 9.80665
+    weight = m.aircraft.weight
     lines.append(f"Trim: CG height {_len(tr.cg_height, units)}, pitch {np.degrees(tr.pitch):+.3f} deg, "
                  f"taxi lift {100 * tr.lift / weight:.1f} % of weight, nose gear {100 * tr.nose_share:.1f} % "
                  "of the ground load")
     lines.append("")
-    lines.append(f"{'Station (incremental vertical acceleration)':<44}{'peak g':>9}   vs {COMFORT_G} g comfort")
-    for s, a in pk["stations_accel_g"].items():
-        flag = "ABOVE" if abs(a) > COMFORT_G else "below"
-        lines.append(f"  {s:<42}{a:>+9.3f}   {flag}")
+    crit = result.metadata.get("scenario", {}).get("criterion_g", CRITERION_G)
+    lines.append(f"{'Station (incremental vertical accel., + = up)':<46}{'peak g':>8}{'t [s]':>8}{'nose x':>12}"
+                 f"{'rigid':>8}{'elastic':>8}   vs {crit:g} g ({CRITERION_SOURCE})")
+    for s, d in pk.get("stations", {}).items():
+        a = d["accel_g"]
+        flag = "ABOVE" if abs(a) > crit else "below"
+        lines.append(f"  {s:<44}{a:>+8.3f}{d['accel_g_t_s']:>8.3f}{_len(d['accel_g_x_m'], units):>12}"
+                     f"{d['rigid_accel_g']:>+8.3f}{d['elastic_accel_g']:>+8.3f}   {flag}")
+    ex = getattr(result, "exceedances", [])
+    if ex:
+        lines.append(f"Exceedances of {crit:g} g ({CRITERION_SOURCE}):")
+        for e in ex:
+            lines.append(f"  {e['station']:<8} {e['start_s']:.3f}-{e['end_s']:.3f} s, nose x "
+                         f"{_len(e['start_x_m'], units)} .. {_len(e['end_x_m'], units)}, peak {e['peak_g']:+.3f} g "
+                         f"at {e['peak_t_s']:.3f} s, {e['speed_mps'] * speed_f:.1f} {speed_label}")
+    else:
+        lines.append(f"Exceedances of {crit:g} g ({CRITERION_SOURCE}) at pilot and cg: none")
     lines.append("")
     head = f"{'Strut':<14}{'peak vertical':>16}{'static':>16}{'peak |drag|':>14}{'stroke min .. max':>24}  events"
     lines.append(head)
@@ -51,7 +65,7 @@ def run_summary(result, output_path=None, units: str = "us") -> str:
     lines.append("")
     lines.append(f"Tire bottoming: {', '.join(bottom) if bottom else 'none'}")
     lines.append(f"Wheel hop: {', '.join(hop) if hop else 'none'}")
-    lines.append(f"Solver: RK45, {st['steps']:,} steps, {st['rhs_evaluations']:,} evaluations, "
+    lines.append(f"Solver: compiled Dormand-Prince 5(4), {st['steps']:,} steps, {st['rhs_evaluations']:,} evaluations, "
                  f"{st['tire_calls']:,} tire-model calls, max step {1e3 * st['max_step_s']:.2f} ms "
                  f"({_len(st['step_length_m'], units)} of travel)")
     lines.append(f"CPU time: simulation {st['cpu_s']:.3f} s (real-time factor "

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels
+from ..kernels import tire as kernels
 from .loads import TireLoads, loads_from_rows
 from .params import TireParameters
 
@@ -108,8 +108,7 @@ class SpringTireSet:
 
     model = "spring"
 
-    def __init__(self, tires, jit: bool = True):
-        self.jit = jit
+    def __init__(self, tires):
         self.tires = list(tires)
         k = max(len(t.table) for t in self.tires)
         d = np.empty((len(self.tires), k))
@@ -131,16 +130,14 @@ class SpringTireSet:
 
     def curve(self, deflection):
         """Table look-up: load of each wheel at its deflection (any number of them for a set of one tire)."""
-        if len(deflection) == len(self.tires):
-            d, f, s = self.nodes_d, self.nodes_f, self.slopes
-        elif len(self.tires) == 1:
-            d, f, s = (np.repeat(a[:1], len(deflection), 0) for a in (self.nodes_d, self.nodes_f, self.slopes))
-        else:
-            raise ValueError(f"{len(deflection)} deflections for {len(self.tires)} tires")
-        rows = np.arange(len(deflection))
-        seg = np.clip((deflection[:, None] >= d[:, 1:-1]).sum(axis=1), 0, s.shape[1] - 1)
-        load = f[rows, seg] + s[rows, seg] * (deflection - d[rows, seg])
-        return np.where(deflection > 0.0, load, 0.0)
+        deflection = np.asarray(deflection, dtype=float)
+        tires = self if len(deflection) == len(self.tires) else None
+        if tires is None:
+            if len(self.tires) != 1:
+                raise ValueError(f"{len(deflection)} deflections for {len(self.tires)} tires")
+            tires = SpringTireSet(self.tires * len(deflection))
+        flat = np.array([-1.0, 1.0]), np.zeros(2)
+        return tires.evaluate(*flat, np.zeros(len(deflection)), tires.outside_radius - deflection).vertical
 
     def evaluate(self, profile_x, profile_z, axle_x, axle_z) -> TireLoads:
         """Loads of every wheel: deflection at the point under the axle, drag = load x slope."""
@@ -148,19 +145,7 @@ class SpringTireSet:
         zs = np.ascontiguousarray(axle_z, dtype=float)
         if len(xs) != len(self.tires):
             raise ValueError(f"{len(xs)} axle positions for {len(self.tires)} tires")
-        if kernels.ENABLED and self.jit:
-            out = np.empty((kernels.N_ROWS, len(xs)))
-            kernels.spring_kernel(profile_x, profile_z, xs, zs, self.outside_radius, self.nodes_d, self.nodes_f,
-                                  self.slopes, out)
-            return loads_from_rows(out)
-        i = np.searchsorted(profile_x, xs, side="right") - 1
-        np.clip(i, 0, profile_x.shape[0] - 2, out=i)
-        x0, z0 = profile_x[i], profile_z[i]
-        slope = (profile_z[i + 1] - z0) / (profile_x[i + 1] - x0)
-        ground = z0 + slope * (xs - x0)
-        deflection = self.outside_radius - (zs - ground)
-        vertical = self.curve(deflection)
-        nan = np.full(xs.shape, np.nan)
-        zero = np.zeros(xs.shape)
-        return TireLoads(vertical, vertical * slope, nan, nan, nan, nan, zero, zero, deflection,
-                         deflection > 0.0, ground > zs)
+        px, pz = kernels.level_ends(profile_x, profile_z, (xs.min(initial=0.0), xs.max(initial=0.0)))
+        out = np.empty((kernels.N_ROWS, len(xs)))
+        kernels.spring_kernel(px, pz, xs, zs, self.outside_radius, self.nodes_d, self.nodes_f, self.slopes, out)
+        return loads_from_rows(out)

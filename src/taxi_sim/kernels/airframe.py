@@ -1,0 +1,254 @@
+"""The whole aircraft's right-hand side as one compiled loop over wheels and struts.
+
+Equation numbers (A1-A9) are those of docs/aircraft-model.md.  The packed
+parameters are named structures (NamedTuples of arrays and floats that numba
+takes as they are); :func:`taxi_sim.compiled.pack` builds them from a model.
+
+State y = [positions, velocities] with positions (Z, theta, phi, q_1..q_m,
+z_u1..z_uns) (A1).  Per evaluation: the tires first (each wheel's loads on
+its strut's unsprung mass, A4), then each strut's force from its stroke,
+stroke rate and tire drag (the strut law in :mod:`.strut`, A3), then the
+airframe and modal equations (A6-A8) and the unsprung masses (A9).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from . import strut as strut_law
+from .tire import N_ROWS, pneumatic_one, spring_one
+
+# Rows of the per-strut output array (strut_out): the strut law's parts (strut.TOTAL..STOP) after
+# stroke and stroke rate, then the sums of the strut's tire loads.
+STRUT_ROWS = ("stroke", "stroke_rate", "strut_force", "air_force", "hydraulic_force", "friction_force",
+              "stop_force", "tire_vertical", "tire_drag")
+(R_STROKE, R_STROKE_RATE, R_FORCE, R_AIR, R_HYDRAULIC, R_FRICTION, R_STOP, R_TIRE_VERTICAL,
+ R_TIRE_DRAG) = range(9)
+N_STRUT_ROWS = 9
+# Rows of the per-wheel output array (wheel_out): the tire kernel's N_ROWS, then wheel x and axle z.
+R_WHEEL_X, R_AXLE_Z = N_ROWS, N_ROWS + 1
+N_WHEEL_ROWS = N_ROWS + 2
+
+
+class Airframe(NamedTuple):
+    """Rigid and modal constants (A5-A8)."""
+
+    T: np.ndarray                 # (n_struts, n_air): attachment displacement per airframe coordinate (A2)
+    S: np.ndarray                 # (n_stations, n_air): station displacement per airframe coordinate (A10)
+    mass: np.ndarray              # (n_air,): sprung mass, pitch and roll inertia, generalized masses
+    omega: np.ndarray             # (n_modes,) [rad/s]
+    zeta: np.ndarray              # (n_modes,) structural damping ratio (0 with damping off)
+    aero_damping: np.ndarray      # (n_modes,) [kg/m] modal aerodynamic damping per unit speed (A8)
+    modal_static: np.ndarray      # (n_modes,) modal load of the parked strut loads
+    sprung_weight: float          # [N]
+    g: float                      # [m/s^2]
+    half_rho: float               # 0.5 x air density [kg/m^3] (0 with aerodynamics off)
+    wing_area: float
+    chord: float
+    cl: float
+    cm: float
+    cmq: float
+
+
+class Gear(NamedTuple):
+    """Struts (the strut law's SP and PIN) and their unsprung masses."""
+
+    SP: np.ndarray
+    PIN: np.ndarray
+    rigging: np.ndarray           # (n_struts,) rigging length e (A2)
+    unsprung_mass: np.ndarray
+    damping: bool
+
+
+class Tires(NamedTuple):
+    """Per-wheel tire constants and the runway profiles under the wheels."""
+
+    spring: bool                  # True: point-contact spring model; False: pneumatic
+    strut: np.ndarray             # (n_wheels,) int64 strut of each wheel
+    offset_x: np.ndarray          # (n_wheels,) wheel x behind the nose gear [m] (negative aft)
+    p_lo: np.ndarray              # (n_wheels,) int64 first vertex of the wheel's profile in px, pz
+    p_hi: np.ndarray              # (n_wheels,) int64 one past its last vertex
+    px: np.ndarray                # every profile's vertices, concatenated, level beyond each end
+    pz: np.ndarray
+    coef: np.ndarray              # (8, n_wheels) pneumatic constants (R0, R_b/R0, area, volume, force scales,
+                                  # P0 + Pa, Pa, carcass shift); spring: row 0 = R0
+    nodes_d: np.ndarray           # (n_wheels, k) spring table
+    nodes_f: np.ndarray
+    slopes: np.ndarray
+    max_lost: float
+    gamma: float
+
+
+class Motion(NamedTuple):
+    """Nose-gear runway position and speed: piecewise constant acceleration from t[k] (M1)."""
+
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+
+
+class Packed(NamedTuple):
+    """Everything the compiled right-hand side reads."""
+
+    air: Airframe
+    gear: Gear
+    tires: Tires
+    motion: Motion
+
+
+@njit(cache=True)
+def kinematics(M, t):
+    """Nose-gear x [m] and speed V [m/s] at time t (M1): exact piecewise-constant-acceleration motion."""
+    k = 0
+    for j in range(1, M.t.shape[0]):
+        if M.t[j] <= t:
+            k = j
+    dt = t - M.t[k]
+    return M.x[k] + M.v[k] * dt + 0.5 * M.a[k] * dt * dt, M.v[k] + M.a[k] * dt
+
+
+@njit(cache=True)
+def aero_loads(A, speed):
+    """Taxi lift [N], pitching moment [N m] and pitch-damping coefficient [N m s] at speed V (A6, A7)."""
+    qbar = A.half_rho * speed ** 2
+    lift = qbar * A.wing_area * A.cl
+    moment = qbar * A.wing_area * A.chord * A.cm
+    pitch_damping = qbar * A.wing_area * A.chord * A.cmq * A.chord / (2.0 * speed) if speed > 0.0 else 0.0
+    return lift, moment, pitch_damping
+
+
+@njit(cache=True)
+def forces(t, y, P, acc, wheel_out, strut_out, calls):
+    """Accelerations ``acc`` (n,) at (t, y); wheel_out (N_WHEEL_ROWS, nw) and strut_out (N_STRUT_ROWS, ns).
+
+    ``calls[0]`` is incremented once per tire-model call (one per wheel).
+    """
+    A, G, W = P.air, P.gear, P.tires
+    ns = A.T.shape[0]
+    na = A.T.shape[1]
+    nm = na - 3
+    nw = W.strut.shape[0]
+    n = na + ns
+    x_nose, speed = kinematics(P.motion, t)
+    for i in range(ns):
+        strut_out[R_TIRE_VERTICAL, i] = 0.0
+        strut_out[R_TIRE_DRAG, i] = 0.0
+    # tires (A4): each wheel on the profile under it
+    drag_moment = 0.0
+    for w in range(nw):
+        i = W.strut[w]
+        xw = x_nose + W.offset_x[w]
+        zw = y[na + i]
+        px = W.px[W.p_lo[w]:W.p_hi[w]]
+        pz = W.pz[W.p_lo[w]:W.p_hi[w]]
+        if W.spring:
+            r = spring_one(px, pz, xw, zw, W.coef[0, w], W.nodes_d[w], W.nodes_f[w], W.slopes[w])
+        else:
+            r = pneumatic_one(px, pz, xw, zw, W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w],
+                              W.coef[4, w], W.coef[5, w], W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
+        calls[0] += 1
+        for k in range(N_ROWS):
+            wheel_out[k, w] = r[k]
+        wheel_out[R_WHEEL_X, w] = xw
+        wheel_out[R_AXLE_Z, w] = zw
+        strut_out[R_TIRE_VERTICAL, i] += r[0]
+        strut_out[R_TIRE_DRAG, i] += r[1]
+        drag_moment -= r[1] * (y[0] - zw)          # drag at axle height pitches the airframe (A7)
+    # struts (A2, A3)
+    parts = np.empty(strut_law.N_OUT)
+    for i in range(ns):
+        za = 0.0
+        za_v = 0.0
+        for k in range(na):
+            za += A.T[i, k] * y[k]
+            za_v += A.T[i, k] * y[n + k]
+        s = G.rigging[i] - (za - y[na + i])
+        sd = y[n + na + i] - za_v
+        strut_law.strut_force(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, parts)
+        strut_out[R_STROKE, i] = s
+        strut_out[R_STROKE_RATE, i] = sd
+        for k in range(strut_law.N_OUT):
+            strut_out[R_FORCE + k, i] = parts[k]
+    lift, moment, pitch_damping = aero_loads(A, speed)
+    # airframe generalized forces (A5-A7)
+    for k in range(na):
+        q = 0.0
+        for i in range(ns):
+            q += strut_out[R_FORCE, i] * A.T[i, k]
+        acc[k] = q
+    acc[0] += lift - A.sprung_weight
+    acc[1] += moment + pitch_damping * y[n + 1] + drag_moment
+    for k in range(na):
+        acc[k] /= A.mass[k]
+    # modes (A8): structural plus aerodynamic damping at the current speed
+    for m in range(nm):
+        mass, om = A.mass[3 + m], A.omega[m]
+        zeta = A.zeta[m] + A.aero_damping[m] * speed / (2.0 * mass * om)
+        acc[3 + m] -= A.modal_static[m] / mass
+        acc[3 + m] -= 2.0 * zeta * om * y[n + 3 + m] + om ** 2 * y[3 + m]
+    # unsprung masses (A9)
+    for i in range(ns):
+        acc[na + i] = (strut_out[R_TIRE_VERTICAL, i] - strut_out[R_FORCE, i]) / G.unsprung_mass[i] - A.g
+
+
+@njit(cache=True)
+def rhs(t, y, P, dydt, wheel_out, strut_out, calls):
+    """dy/dt into ``dydt``."""
+    n = y.shape[0] // 2
+    acc = dydt[n:]
+    forces(t, y, P, acc, wheel_out, strut_out, calls)
+    for k in range(n):
+        dydt[k] = y[n + k]
+
+
+@njit(cache=True)
+def batch_forces(ts, Y, P, acc_out, wheel_out, strut_out):
+    """Forces at many states: acc_out (B, n), wheel_out (B, N_WHEEL_ROWS, nw), strut_out (B, N_STRUT_ROWS, ns)."""
+    calls = np.zeros(1, dtype=np.int64)
+    for b in range(ts.shape[0]):
+        forces(ts[b], Y[b], P, acc_out[b], wheel_out[b], strut_out[b], calls)
+
+
+# Blocks of the tracked-quantity vector (peaks from the solution, see kernels.dopri): station
+# accelerations [g], per strut vertical load, drag load, stroke, per wheel vertical load, deflection.
+Q_BLOCKS = ("station_accel_g", "strut_vertical_N", "strut_drag_N", "strut_stroke_m", "wheel_vertical_N",
+            "wheel_deflection_m")
+
+
+def q_offsets(n_stations, n_struts, n_wheels):
+    """Start of each Q block and the vector's length."""
+    sizes = (n_stations, n_struts, n_struts, n_struts, n_wheels, n_wheels)
+    starts = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
+    return {b: int(s) for b, s in zip(Q_BLOCKS, starts)}, int(starts[-1])
+
+
+@njit(cache=True)
+def quantities(P, acc, wheel_out, strut_out, Q, rigid):
+    """The tracked quantities Q (see Q_BLOCKS) and each station's rigid part ``rigid`` [g] (A10)."""
+    S = P.air.S
+    g = P.air.g
+    nst = S.shape[0]
+    na = S.shape[1]
+    ns = strut_out.shape[1]
+    nw = wheel_out.shape[1]
+    for j in range(nst):
+        r = S[j, 0] * acc[0] + S[j, 1] * acc[1] + S[j, 2] * acc[2]
+        e = 0.0
+        for k in range(3, na):
+            e += S[j, k] * acc[k]
+        Q[j] = (r + e) / g
+        rigid[j] = r / g
+    o = nst
+    for i in range(ns):
+        Q[o + i] = strut_out[R_TIRE_VERTICAL, i]
+        Q[o + ns + i] = strut_out[R_TIRE_DRAG, i]
+        Q[o + 2 * ns + i] = strut_out[R_STROKE, i]
+    o += 3 * ns
+    for w in range(nw):
+        Q[o + w] = wheel_out[0, w]
+        Q[o + nw + w] = wheel_out[8, w]
+
