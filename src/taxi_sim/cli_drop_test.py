@@ -22,6 +22,8 @@ def register(sub) -> None:
     d.add_argument("--strut", required=True, help="strut name")
     d.add_argument("--sink-speed", required=True, help="vertical speed at contact, e.g. '10 ft/s'")
     d.add_argument("--lift-ratio", default="1.0", help="wing lift / the strut's share of the weight (default 1.0)")
+    d.add_argument("--weight", help="aircraft weight whose share is dropped, e.g. '400000 lbf' (default: the "
+                                    "file's mass.design_landing_weight, else its gross weight)")
     d.add_argument("--tire-model", choices=("pneumatic", "spring"), default="pneumatic")
     d.add_argument("--json", help="write {peak_force_N, load_factor, stroke_used_m, stroke_m, stroke_efficiency, "
                                   "energy_error} here ('-' for standard output)")
@@ -56,12 +58,17 @@ def cmd_drop_test(args) -> int:
         close = difflib.get_close_matches(args.strut, names, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else f"; struts are {', '.join(names)}"
         raise InputError(f"no strut named {args.strut!r}{hint}", key="--strut")
-    r = drop_strut(ac, args.strut, speed, ratio, args.tire_model)
+    weight = to_si(args.weight, "force", key="--weight") if args.weight else None
+    if weight is not None and not weight > 0:
+        raise InputError("must be greater than zero", key="--weight")
+    r = drop_strut(ac, args.strut, speed, ratio, args.tire_model, weight)
     lbf, inch = 4.4482216152605, 0.0254
     if args.json != "-":
         print(f"{ac.name} strut {args.strut}: drop at {speed:.3f} m/s ({speed / 0.3048:.2f} ft/s), lift ratio "
               f"{ratio:g}, {args.tire_model} tires")
-        print(f"  share of weight     {r.share_of_weight_N / lbf:12,.0f} lbf")
+        w = weight or ac.design_landing_weight or ac.weight
+        print(f"  share of weight     {r.share_of_weight_N / lbf:12,.0f} lbf  (of {w / lbf:,.0f} lbf"
+              + (", the design landing weight)" if w == ac.design_landing_weight else ")"))
         print(f"  peak strut force    {r.peak_force_N / lbf:12,.0f} lbf  ({r.peak_force_N:,.0f} N)")
         print(f"  load factor         {r.load_factor:12.3f}      (peak vertical ground load / share of weight)")
         print(f"  stroke used         {r.stroke_used_m / inch:12.2f} in   of {r.stroke_m / inch:.2f} in "

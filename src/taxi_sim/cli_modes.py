@@ -102,22 +102,20 @@ def plot_modes(ac, path) -> None:
             ax_f.plot(xs / ft, sm.shapes[:len(xs), k][np.argsort(sm.stick.fuselage_x)], "C0o", ms=3)
             if sm.stick.has_wing:
                 tip = sm.stick.wing_y[-1]
-                yw = np.linspace(-tip, tip, 400)
-                ax_w.plot(yw / ft, [sm.at(sm.stick.wing_root_x, y)[k] if abs(y) >= sm.stick.wing_y[0]
-                                    else sm.at(sm.stick.wing_root_x, y)[k] for y in yw], "C1-", lw=1.5)
-                nw = len(sm.stick.wing_y)
-                nf = len(xs)
+                yw = np.linspace(-tip, tip, 401)
+                ax_w.plot(yw / ft, [sm.wing_shape(y)[k] for y in yw], "C1-", lw=1.5)
+                nw, nf = len(sm.stick.wing_y), len(xs)
                 ax_w.plot(sm.stick.wing_y / ft, sm.shapes[nf:nf + nw, k], "C1o", ms=3)
                 ax_w.plot(-sm.stick.wing_y / ft, sm.shapes[nf + nw:, k], "C1o", ms=3)
+        wing = (lambda y: sm.on_wing(y)) if sm is not None else (lambda y: False)
         for s in ac.struts:
             v = mode.strut_shape.get(s.name, 0.0)
-            ax_f.plot(s.x / ft, v, "kv", ms=5)
-            ax_w.plot(s.y / ft, v, "kv", ms=5)
+            (ax_w.plot(s.y / ft, v, "kv", ms=5) if wing(s.y) else ax_f.plot(s.x / ft, v, "kv", ms=5))
         for name, (x, y) in ac.stations.items():
             v = mode.station_shape.get(name, 0.0)
-            ax_f.plot(x / ft, v, "rs", ms=4)
-            ax_f.annotate(name, (x / ft, v), fontsize=6, xytext=(2, 2), textcoords="offset points")
-            ax_w.plot(y / ft, v, "rs", ms=4)
+            ax = ax_w if wing(y) else ax_f
+            ax.plot((y if wing(y) else x) / ft, v, "rs", ms=4)
+            ax.annotate(name, ((y if wing(y) else x) / ft, v), fontsize=6, xytext=(2, 2), textcoords="offset points")
         for ax in (ax_f, ax_w):
             ax.axhline(0.0, color="0.6", lw=0.6)
             ax.grid(True, lw=0.3)
@@ -127,7 +125,7 @@ def plot_modes(ac, path) -> None:
     axes[-1][0].set_xlabel("fuselage x from the datum [ft] (forward +)")
     axes[-1][1].set_xlabel("span y [ft] (left +)")
     orth = sm.orthogonality() if sm is not None else math.nan
-    fig.suptitle(f"{ac.name}: elastic mode shapes (markers: v struts, squares stations"
+    fig.suptitle(f"{ac.name}: elastic mode shapes (lines: beams; v struts, squares stations on that beam"
                  + (f"; orthogonality {orth:.1e})" if sm is not None else "; given by hand)"), fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(path, dpi=150)

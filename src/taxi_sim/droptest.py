@@ -3,10 +3,13 @@
 Equations (D1-D5) are those of docs/aircraft-model.md, "Stick model, gear
 sizing and aerodynamic damping".
 
-- Masses (D1): the sprung mass m1 = F0 / g carries the strut's parked oleo
-  load F0; the unsprung mass m2 is the strut's (axle, piston, wheels, tires).
-  The strut's share of the weight is W = F0 + m2 g (its parked ground load).
-  Wing lift L = lift_ratio x W acts on m1 throughout (FAR 25.473: lift = weight).
+- Masses (D1): the strut's share of the weight W is its parked ground load
+  (oleo load F0 + unsprung weight m2 g) at the design landing weight (the
+  parked shares scaled by design landing weight / gross weight); the
+  unsprung mass m2 is the strut's (axle, piston, wheels, tires), the sprung
+  mass m1 = W / g - m2.  Wing lift L = lift_ratio x W acts on m1 throughout
+  (FAR 25.473: lift = weight).  The strut is serviced for the parked gross
+  weight (its isothermal static state).
 - Motion (D2), z up, displacements from the contact position, both masses
   at -V at contact with the tire just touching and the strut unloaded on
   its top-out stop:  m1 z1'' = -m1 g + L + F_s,  m2 z2'' = -m2 g - F_s + F_t,
@@ -104,7 +107,7 @@ def drop(m1, m2, strut, tire, sink_speed, lift, stroke, s_initial=0.0, t_max=3.0
     sol = solve_ivp(rhs, (0.0, t_max), y0, method="DOP853", rtol=rtol, atol=1e-12, max_step=max_step,
                     events=rebound, dense_output=True)
     t_end = sol.t[-1]
-    t = np.unique(np.concatenate([sol.t, np.linspace(0.0, t_end, 20001)]))
+    t = np.unique(np.concatenate([sol.t, np.linspace(0.0, t_end, 4001)]))
     Y = sol.sol(t)
     Y[:, -1] = sol.y[:, -1]
     z1, z2, v1, v2, ws, we, wt = Y
@@ -132,44 +135,58 @@ def drop(m1, m2, strut, tire, sink_speed, lift, stroke, s_initial=0.0, t_max=3.0
                  "sprung_z": z1, "unsprung_z": z2, "air_force": parts[:, 1]})
 
 
-def drop_strut(aircraft, strut_name, sink_speed, lift_ratio=1.0, tire_model="pneumatic"):
-    """Drop one strut of ``aircraft`` with its parked share of the weight (D1-D5).
+def drop_strut(aircraft, strut_name, sink_speed, lift_ratio=1.0, tire_model="pneumatic", weight=None):
+    """Drop one strut of ``aircraft`` with its share of ``weight`` (D1-D5).
+
+    ``weight`` [N] defaults to the aircraft's design landing weight (its gross
+    weight when the file gives none); the strut's share is its parked ground
+    load scaled by ``weight`` / gross weight.
+    """
+    from .aircraft.model import parked_strut_loads
+
+    i = aircraft.strut_index(strut_name)
+    f0 = float(parked_strut_loads(aircraft)[i])
+    weight = weight or getattr(aircraft, "design_landing_weight", None) or aircraft.weight
+    tires = [w.tire for w in aircraft.wheels if w.strut == strut_name]
+    return drop_oleo(aircraft.struts[i], tires, f0, sink_speed, lift_ratio, tire_model, weight / aircraft.weight)
+
+
+def drop_oleo(strut, tires, parked_load, sink_speed, lift_ratio=1.0, tire_model="pneumatic", share_scale=1.0):
+    """Drop ``strut`` (aircraft.Strut) on ``tires`` (TireParameters, one per wheel) (D1-D5).
 
     The strut force is the compiled strut kernel (the run's law, S1-S4), packed
     by :func:`taxi_sim.kernels.strut.pack_struts` with the parked oleo load
-    (which sets an isothermal servicing's static state); the tires are the
-    aircraft's, on flat ground, through the compiled tire kernels.
+    ``parked_load`` [N] (which sets an isothermal servicing's static state);
+    the tires are evaluated on flat ground through the compiled tire kernels.
+    The dropped share of weight is ``share_scale`` x the parked ground load.
     """
-    from .aircraft.model import parked_strut_loads
     from .kernels import strut as K
     from .tire import make_tire_set
 
-    i = aircraft.strut_index(strut_name)
-    st = aircraft.struts[i]
-    f0 = float(parked_strut_loads(aircraft)[i])
-    SP, PIN = K.pack_struts([st], [f0])
+    SP, PIN = K.pack_struts([strut], [parked_load])
     out = np.empty(K.N_OUT)
 
-    def strut(s, sd):
+    def force(s, sd):
         total = K.strut_force(0, s, sd, 0.0, SP, PIN, True, out)
         over = s - SP[K.STROKE, 0]
         elastic_stop = SP[K.K_STOP, 0] * (s if s < 0 else (over if over > 0 else 0.0))
         return total, out[K.AIR] + elastic_stop
 
-    tires = make_tire_set(tire_model, [w.tire for w in aircraft.wheels if w.strut == strut_name])
+    tire_set = make_tire_set(tire_model, tires)
     px, pz = np.array([-1.0e4, 1.0e4]), np.zeros(2)
-    r0 = np.asarray(tires.outside_radius, dtype=float)
+    r0 = np.asarray(tire_set.outside_radius, dtype=float)
     zeros = np.zeros(len(r0))
 
     def tire(d):
         if d <= 0.0:
             return 0.0
-        return float(np.sum(tires.evaluate(px, pz, zeros, r0 - d).vertical))
+        return float(np.sum(tire_set.evaluate(px, pz, zeros, r0 - d).vertical))
 
+    share = share_scale * (parked_load + strut.unsprung_mass * G0)
     # the strut unloaded at contact: air preload held by the top-out stop (s_i < 0)
     s_i = -K.air_force(0, 0.0, SP) / SP[K.K_STOP, 0]
-    return drop(f0 / G0, st.unsprung_mass, strut, tire, sink_speed, lift_ratio * (f0 + st.unsprung_mass * G0),
-                st.oleo.stroke, s_initial=s_i)
+    return drop(share / G0 - strut.unsprung_mass, strut.unsprung_mass, force, tire, sink_speed, lift_ratio * share,
+                strut.oleo.stroke, s_initial=s_i)
 
 
 def plot_drop(result: DropResult, path, title: str) -> None:

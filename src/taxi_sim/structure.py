@@ -190,18 +190,24 @@ class StructureModes:
         A = np.hstack([R, self.shapes])
         return _max_offdiag(A.T @ (self.mass[:, None] * A), rows=slice(0, R.shape[1]), cols=slice(R.shape[1], None))
 
+    def on_wing(self, y: float) -> bool:
+        """True when a point at lateral position y lies on the wing (|y| at or beyond the first wing node)."""
+        return bool(self.stick.has_wing and abs(y) >= self.stick.wing_y[0])
+
+    def wing_shape(self, y: float) -> np.ndarray:
+        """Every mode's displacement along the wing beam at |y| (root segment included), on the side of y."""
+        st, lay = self.stick, _Layout(self.stick)
+        side = 1.0 if y >= 0 else -1.0
+        w = np.vstack([self.shapes[lay.fw[st.root_node]], self.shapes[lay.lw if y >= 0 else lay.rw]])
+        th = np.vstack([side * self.rotations[lay.phi - lay.nt],
+                        self.rotations[(lay.lth if y >= 0 else lay.rth) - lay.nt]])
+        return _interpolate(np.concatenate([[0.0], st.wing_y]), w, th, abs(y))
+
     def at(self, x: float, y: float) -> np.ndarray:
         """Vertical displacement of every mode at the airframe point (x, y) (B6)."""
+        if self.on_wing(y):
+            return self.wing_shape(y)
         st, lay = self.stick, _Layout(self.stick)
-        if lay.nw and abs(y) >= st.wing_y[0]:
-            w = self.shapes[lay.lw if y > 0 else lay.rw]
-            th = self.rotations[(lay.lth if y > 0 else lay.rth) - lay.nt]
-            r = st.root_node
-            s = np.concatenate([[0.0], st.wing_y])
-            w = np.vstack([self.shapes[lay.fw[r]], w])
-            sign = 1.0 if y > 0 else -1.0
-            th = np.vstack([sign * self.rotations[lay.phi - lay.nt], th])
-            return _interpolate(s, w, th, abs(y))
         xs = np.asarray(st.fuselage_x, dtype=float)
         order = np.argsort(xs)
         w = self.shapes[lay.fw[order]]

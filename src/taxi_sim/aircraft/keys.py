@@ -55,6 +55,8 @@ MASS = Schema("aircraft.mass", (
         positive=True),
     Key("roll_inertia", "inertia", None, "Ixx of the rigid airframe about the CG; required without a "
         "`structure` wing", positive=True),
+    Key("design_landing_weight", "force", None, "the weight the gear is sized to land at (CS/FAR 25.473); "
+        "`taxi-sim drop-test` drops each strut with its share of it; default the gross weight", positive=True),
 ))
 
 AERO = Schema("aircraft.aero", (

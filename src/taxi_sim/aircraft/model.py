@@ -141,6 +141,7 @@ class Aircraft:
     source: str = field(default="", repr=False)
     path: str = ""
     structure: object = field(default=None, repr=False, compare=False)
+    design_landing_weight: float | None = None   # [N] the weight the gear is sized to land at (drop-test)
 
     @property
     def weight(self) -> float:

@@ -1,0 +1,320 @@
+"""Design of the default aircraft: weight statement -> stick model, and the oleo struts sized for the landing.
+
+Imported by ``transport-400k.py`` (which range-checks everything and prints the
+YAML blocks with ``--print-structure`` / ``--print-struts``).  Every number the
+default aircraft file holds under ``structure:`` and ``struts:`` is computed here.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent.parent
+try:
+    import taxi_sim  # noqa: F401
+except ImportError:  # running from a checkout without an install
+    sys.path.insert(0, str(REPO / "src"))
+
+from taxi_sim.aircraft.model import G0, Oleo, Strut  # noqa: E402
+from taxi_sim.structure import StickModel, solve  # noqa: E402
+
+IN, FT, LB, LBF, PSI = 0.0254, 0.3048, 0.45359237, 4.4482216152605, 6894.757293168361
+KN = 1852.0 / 3600.0
+E_ALUMINIUM = 71.0e9     # Pa, 2024/7075 aluminium
+
+# ------------------------------------------------------------------ weight statement (lb)
+# Proportions of transport weight statements at maximum take-off weight (Torenbeek, Synthesis of
+# Subsonic Airplane Design, Ch. 8 and App. C; Roskam, Airplane Design Part V, Table 2.15): wing
+# ~10 %, fuel ~25 %, power plant ~9 %, fuselage ~12 %, systems and equipment ~16 %, payload ~20 %,
+# empennage ~2.5 %, landing gear ~4.5 % of the gross weight.
+GROSS_WEIGHT = 400000.0            # the paper's bench-mark transport
+DESIGN_LANDING_FRACTION = 0.80     # maximum landing weight / MTOW: A300B4 0.84, DC-10-30 0.72,
+                                   # 747-400 0.72, C-141B 0.75 (Jane's); 0.8 for a generic transport
+WING_STRUCTURE = 40000.0           # both sides, ~chord along the span
+WING_FUEL = 100000.0               # both sides, inboard 75 % of the semi-span, ~chord^2 (tank depth x chord)
+ENGINE = 9000.0                    # each of 4, with nacelle and pylon
+ENGINE_Y = (28.0 * FT, 50.0 * FT)  # 35 % and 62 % of the semi-span
+FUSELAGE_STRUCTURE = 50000.0       # uniform along the fuselage
+PAYLOAD = 80000.0                  # uniform over the hold, 25-125 ft aft of the nose
+PAYLOAD_SPAN = (25 * FT, 125 * FT)
+EMPENNAGE = 10000.0                # at 140 ft aft of the nose
+EMPENNAGE_S = 140 * FT
+NOSE_GEAR_SPRUNG = 1200.0          # nose strut cylinder, drag brace, actuators (fuselage)
+MAIN_GEAR_SPRUNG = 800.0           # per main strut: cylinder, pod structure (fuselage)
+# SYSTEMS (uniform along the fuselage) takes the rest of the airframe weight.
+
+# ------------------------------------------------------------------ geometry (ft aft of the nose tip)
+FUSELAGE_LENGTH = 150 * FT
+WING_SPAN = 160 * FT               # aspect ratio 8 on 3,200 ft^2
+SIDE_OF_BODY = 10 * FT             # fuselage ~20 ft wide
+WING_TAPER = 0.35
+ROOT_CHORD = 29.6 * FT             # trapezoid of 3,200 ft^2 (incl. the body), span 160 ft, taper 0.35
+CG_AFT = 74.5 * FT                 # airframe CG for an 8 % nose-gear share
+STRUTS = {"nose": (-12 * FT, 0.0), "main-left-1": (-74.5 * FT, 12.5 * FT), "main-left-2": (-80 * FT, 12.5 * FT),
+          "main-left-3": (-85.5 * FT, 12.5 * FT), "main-right-1": (-74.5 * FT, -12.5 * FT),
+          "main-right-2": (-80 * FT, -12.5 * FT), "main-right-3": (-85.5 * FT, -12.5 * FT)}
+UNSPRUNG = {"nose": 800.0, "main": 1900.0}          # lb, see the YAML comments
+FUSELAGE_NODES = np.arange(0.0, 150.01, 7.5) * FT   # every 7.5 ft, nose to tail (+ the wing root)
+FIRST_WING_NODE = 14 * FT          # outboard of the main struts (12.5 ft, fuselage pods): the struts are
+                                   # on the fuselage; root (0) to 14 ft is the centre box and the root
+WING_NODES = np.array([14.0, 21.0, 28.0, 35.0, 42.0, 50.0, 57.5, 65.0, 72.5, 80.0]) * FT
+
+# ------------------------------------------------------------------ stiffness shape and targets
+FREQ_WING_SYM = 2.2                # Hz, DESIGN.md: wing first symmetric bending near 2.2 Hz
+FREQ_FUSELAGE = 3.5                # Hz, DESIGN.md: fuselage first vertical bending near 3.5 Hz
+FUSELAGE_EI_END_FRACTION = 0.4     # EI uniform within 30 ft of the wing, linear to 40 % at the ends
+
+
+def unsprung_lb(name):
+    return UNSPRUNG["nose" if name == "nose" else "main"]
+
+
+def chord(y):
+    """Wing chord [m] at |y| (trapezoid from the centreline)."""
+    return ROOT_CHORD * (1 - (1 - WING_TAPER) * np.abs(y) / (WING_SPAN / 2))
+
+
+def _lump(nodes, density, extent, points=()):
+    """Node masses [kg]: a line density [kg/m] over ``extent`` by linear hat functions, point masses split
+    linearly between the two nearest nodes (mass and first moment preserved)."""
+    m = np.zeros(len(nodes))
+    s = np.linspace(*extent, 20001)
+    f = density(s)
+    for i in range(len(nodes)):
+        hat = np.interp(s, nodes, np.eye(len(nodes))[i])
+        m[i] += np.trapezoid(f * hat, s)
+    for where, mass in points:
+        j = int(np.clip(np.searchsorted(nodes, where) - 1, 0, len(nodes) - 2))
+        w = (where - nodes[j]) / (nodes[j + 1] - nodes[j])
+        m[j] += (1 - w) * mass
+        m[j + 1] += w * mass
+    return m
+
+
+def weight_statement():
+    """Airframe components (lb) and the wing CG position that puts the airframe CG at CG_AFT."""
+    unsprung = sum(unsprung_lb(n) for n in STRUTS)
+    gear = NOSE_GEAR_SPRUNG + 6 * MAIN_GEAR_SPRUNG
+    airframe = GROSS_WEIGHT - unsprung
+    wing = WING_STRUCTURE + WING_FUEL + 4 * ENGINE
+    systems = airframe - wing - FUSELAGE_STRUCTURE - PAYLOAD - EMPENNAGE - gear
+    mom = (FUSELAGE_STRUCTURE + systems) * FUSELAGE_LENGTH / 2 + PAYLOAD * sum(PAYLOAD_SPAN) / 2 \
+        + EMPENNAGE * EMPENNAGE_S + sum((NOSE_GEAR_SPRUNG if n == "nose" else MAIN_GEAR_SPRUNG) * -x
+                                        for n, (x, _) in STRUTS.items())
+    s_wing = (airframe * CG_AFT - mom) / wing
+    return dict(unsprung=unsprung, gear_sprung=gear, airframe=airframe, wing=wing, systems=systems,
+                s_wing=round(s_wing / FT * 2) / 2 * FT)   # the wing root on a half-foot station
+
+
+def stick_masses():
+    """(fuselage aft stations s [m], fuselage masses [kg], wing y [m], wing masses per side [kg], root s)."""
+    ws = weight_statement()
+    s_root = ws["s_wing"]
+    nodes = np.unique(np.concatenate([FUSELAGE_NODES, [s_root]]))
+    line = (FUSELAGE_STRUCTURE + ws["systems"]) * LB / FUSELAGE_LENGTH
+    pay = PAYLOAD * LB / (PAYLOAD_SPAN[1] - PAYLOAD_SPAN[0])
+    points = [(EMPENNAGE_S, EMPENNAGE * LB)] + [
+        (-x, (NOSE_GEAR_SPRUNG if n == "nose" else MAIN_GEAR_SPRUNG) * LB) for n, (x, _) in STRUTS.items()]
+    mf = _lump(nodes, lambda s: line + pay * ((s >= PAYLOAD_SPAN[0]) & (s <= PAYLOAD_SPAN[1])),
+               (0.0, FUSELAGE_LENGTH), points)
+    tip = WING_SPAN / 2
+    fuel_end = SIDE_OF_BODY + 0.75 * (tip - SIDE_OF_BODY)
+    yy = np.linspace(SIDE_OF_BODY, tip, 20001)
+    c_int = np.trapezoid(chord(yy), yy)
+    c2_int = np.trapezoid(chord(yy) ** 2 * (yy <= fuel_end), yy)
+
+    def density(y):
+        inside = (y >= SIDE_OF_BODY)
+        return inside * (WING_STRUCTURE / 2 * LB * chord(y) / c_int
+                         + WING_FUEL / 2 * LB * chord(y) ** 2 * (y <= fuel_end) / c2_int)
+
+    wn = np.concatenate([[0.0], WING_NODES])
+    mw = _lump(wn, density, (0.0, tip), [(y, ENGINE * LB) for y in ENGINE_Y])
+    mf[int(np.argmin(np.abs(nodes - s_root)))] += 2 * mw[0]      # root share (side of body) to the fuselage node
+    return nodes, mf, WING_NODES.copy(), mw[1:], s_root
+
+
+def fuselage_ei_shape(nodes, s_root):
+    mid = 0.5 * (nodes[1:] + nodes[:-1])
+    d = np.abs(mid - s_root) - 30 * FT
+    end = np.where(mid < s_root, s_root, FUSELAGE_LENGTH - s_root) - 30 * FT
+    return np.where(d <= 0, 1.0, 1.0 - (1 - FUSELAGE_EI_END_FRACTION) * d / end)
+
+
+def wing_ei_shape():
+    mid = 0.5 * (np.concatenate([[0.0], WING_NODES[:-1]]) + WING_NODES)
+    return (chord(mid) / ROOT_CHORD) ** 3            # EI ~ chord^3 (box depth^2 x skin width)
+
+
+def stick_model(ei_fuselage, ei_wing):
+    nodes, mf, wy, mw, s_root = stick_masses()
+    return StickModel(-nodes, mf, ei_fuselage * fuselage_ei_shape(nodes, s_root), wing_root_x=-s_root,
+                      wing_y=wy, wing_mass=mw, wing_ei=ei_wing * wing_ei_shape(), wing_chord=chord(wy))
+
+
+def fit_stiffness():
+    """EI levels (fuselage over the wing, wing at the root) giving FREQ_WING_SYM and FREQ_FUSELAGE."""
+    ef, ew = 5e10, 1e10
+    for _ in range(30):
+        sm = solve(stick_model(ef, ew), 4)
+        f = dict(zip(sm.names, sm.frequency_hz))
+        ef *= (FREQ_FUSELAGE / f["fuselage_vertical_1"]) ** 2
+        ew *= (FREQ_WING_SYM / f["wing_symmetric_1"]) ** 2
+        if abs(f["fuselage_vertical_1"] / FREQ_FUSELAGE - 1) < 1e-6 and abs(f["wing_symmetric_1"] / FREQ_WING_SYM - 1) < 1e-6:
+            break
+    return float(f"{ef:.3g}"), float(f"{ew:.3g}")
+
+
+def skin_estimates():
+    """Independent EI estimates [N m^2] from the section: fuselage pi r^3 t, wing box 2 (w t) (h/2)^2."""
+    r, t_fus = 10 * FT, 0.006          # radius 10 ft, 6 mm smeared skin + stringers (estimate)
+    c = chord(SIDE_OF_BODY)
+    h, w, t_box = 0.12 * c, 0.5 * c, 0.020   # 12 % thick, box 50 % of chord, 20 mm covers (estimate)
+    return E_ALUMINIUM * math.pi * r ** 3 * t_fus, E_ALUMINIUM * 2 * (w * t_box) * (h / 2) ** 2
+
+
+# ------------------------------------------------------------------ struts
+# Oleo sizing (Currey, Aircraft Landing Gear Design: Principles and Practices, AIAA 1988, Ch. 5):
+# static : extended absolute pressure about 4 : 1 and compressed : static about 3 : 1; static
+# position from isothermal servicing; metering pin for a flat force over the landing stroke.
+STRUT_DESIGN = {
+    "nose": dict(stroke=22 * IN, static_psi=1650.0, static_fraction=0.78, p_ratio=3.5, n=1.3,
+                 bearing_spacing=16 * IN, axle_below=30 * IN, stroke_use=0.70, force_rise=0.5),
+    "main": dict(stroke=20 * IN, static_psi=1750.0, static_fraction=0.78, p_ratio=3.5, n=1.3,
+                 bearing_spacing=20 * IN, axle_below=30 * IN, stroke_use=0.70, force_rise=0.0),
+}
+SEAL_FRICTION_FRACTION = 0.02        # of the static oleo load (DESIGN: 1-3 %)
+BEARING_MU = 0.10                    # bronze / chromed steel bearings, lubricated (Currey Sec. 5.3)
+DISCHARGE = 0.9
+OIL = 850.0
+REBOUND_RATIO = 0.5                  # rebound orifice / compression area at the static position (estimate)
+SINK_SPEED = 10 * FT                 # CS/FAR 25.473 limit descent velocity at the design landing weight
+PIN_STATIONS = 11                    # metering-pin rows from s = 0 to the full stroke
+
+
+def air_spring(kind, static_load):
+    """(piston area, V0, p0 gauge) for the static oleo load [N]: isothermal from full extension."""
+    d = STRUT_DESIGN[kind]
+    area = round(static_load / (d["static_psi"] * PSI) / IN ** 2) * IN ** 2          # whole in^2
+    p_static = static_load / area + 101325.0                                          # abs
+    p0 = round((p_static / d["p_ratio"] - 101325.0) / PSI / 5) * 5 * PSI              # gauge, 5 psi steps
+    ratio = p_static / (p0 + 101325.0)
+    s_static = d["static_fraction"] * d["stroke"]
+    v0 = area * s_static * ratio / (ratio - 1)                                        # p0 V0 = p_s (V0 - A s_s)
+    return area, round(v0 / IN ** 3 / 5) * 5 * IN ** 3, p0
+
+
+def make_strut(name, kind, static_load, pin=(), area=None, v0=None, p0=None):
+    d = STRUT_DESIGN[kind]
+    if area is None:
+        area, v0, p0 = air_spring(kind, static_load)
+    oleo = Oleo(stroke=d["stroke"], piston_area=area, air_volume_extended=v0, air_pressure_extended=p0,
+                polytropic_exponent=d["n"], hydraulic_area=area, orifice_area=pin[0][1] if pin else 1e-4,
+                rebound_orifice_area=None, discharge_coefficient=DISCHARGE, oil_density=OIL,
+                seal_friction=round(SEAL_FRICTION_FRACTION * static_load / LBF / 10) * 10 * LBF,
+                metering_pin=tuple(pin), servicing="isothermal", bearing_friction_coefficient=BEARING_MU,
+                bearing_spacing_extended=d["bearing_spacing"], axle_below_bearing_extended=d["axle_below"])
+    x, y = STRUTS[name]
+    return Strut(name, x, y, unsprung_lb(name) * LB, oleo)
+
+
+def with_pin(strut, pin, rebound):
+    from dataclasses import replace
+    return replace(strut, oleo=replace(strut.oleo, metering_pin=tuple(pin), orifice_area=pin[0][1],
+                                       rebound_orifice_area=rebound))
+
+
+def ideal_pin(strut, static_load, share, target, use, rise=0.0):
+    """Orifice areas [m^2] at the pin stations for a strut force ``target`` [N] (Currey Sec. 5.2).
+
+    The force is ``target`` x (1 + rise (s / use - 1/2)): flat for rise 0 (the ideal pin), rising
+    across the stroke otherwise (a simpler taper, and margin for the nose-down landing).
+    The sprung mass m1 = share / g - m2 (lift = weight) decelerates uniformly under the strut force:
+    s' = sqrt(V^2 - 2 (target / m1) s), neglecting the tire; the orifice passes the rest of the
+    force: k(s) = (target - F_air(s) - F_seal) / s'^2, A_n = sqrt(rho A_h^3 / (2 C_d^2 k)).
+    Beyond 0.9 of the design stroke the area is held.
+    """
+    from taxi_sim.kernels.strut import air_force, pack_struts
+
+    o = strut.oleo
+    SP, _ = pack_struts([strut], [static_load])
+    m1 = share / G0 - strut.unsprung_mass
+    xs = np.linspace(0.0, o.stroke, PIN_STATIONS)
+    held = np.minimum(xs, 0.9 * use)
+    sd2 = np.maximum(SINK_SPEED ** 2 - 2 * target / m1 * held, (0.1 * SINK_SPEED) ** 2)
+    f_air = np.array([air_force(0, s, SP) for s in held])
+    force = target * (1 + rise * (held / use - 0.5))
+    k = np.maximum(force - f_air - o.seal_friction, 0.05 * target) / sd2
+    return xs, np.sqrt(o.oil_density * o.hydraulic_area ** 3 / (2 * o.discharge_coefficient ** 2 * k))
+
+
+def tune_pin(strut, tires, static_load, share_scale, iterations=12):
+    """Metering pin for a flat strut force over ``stroke_use`` of the stroke at 10 ft/s (design landing weight).
+
+    The ideal pin (:func:`ideal_pin`) for a target force; the target is found by the secant
+    method on the drop test (taxi_sim.droptest: the run's strut and tire kernels) so that the
+    stroke used is the chosen fraction of the stroke.  Areas rounded to 0.001 in^2.
+    """
+    from taxi_sim.droptest import drop_oleo
+
+    o = strut.oleo
+    kind = "nose" if strut.name == "nose" else "main"
+    use = STRUT_DESIGN[kind]["stroke_use"] * o.stroke
+    share = share_scale * (static_load + strut.unsprung_mass * G0)
+    m1 = share / G0 - strut.unsprung_mass
+
+    def trial(target):
+        xs, area = ideal_pin(strut, static_load, share, target, use, STRUT_DESIGN[kind]["force_rise"])
+        pin = [(x, round(a / IN ** 2, 3) * IN ** 2, None) for x, a in zip(xs, area)]
+        i_static = int(round(STRUT_DESIGN[kind]["static_fraction"] * (PIN_STATIONS - 1)))
+        rebound = round(REBOUND_RATIO * pin[i_static][1] / IN ** 2, 3) * IN ** 2
+        tuned = with_pin(strut, pin, rebound)
+        r = drop_oleo(tuned, tires, static_load, SINK_SPEED, 1.0, "pneumatic", share_scale)
+        return r.stroke_used_m - use, pin, rebound, r
+
+    # first guess: the kinetic energy over the design stroke
+    t0 = 0.5 * m1 * SINK_SPEED ** 2 / (0.85 * use)
+    t1 = 1.1 * t0
+    e0, *_ = trial(t0)
+    for _ in range(iterations):
+        e1, pin, rebound, r = trial(t1)
+        if abs(e1) < 1e-3 * use or e1 == e0:
+            break
+        t0, t1, e0 = t1, t1 - e1 * (t1 - t0) / (e1 - e0), e1
+    return pin, rebound, r
+
+
+def parked_oleo_loads(stick):
+    """Parked oleo loads [N] (least-norm, as taxi_sim.aircraft.parked_strut_loads) of the stick model's airframe."""
+    m, cx, cy, _, _ = stick.mass_properties()
+    names = list(STRUTS)
+    A = np.vstack([np.ones(len(names)), [STRUTS[n][0] - cx for n in names], [STRUTS[n][1] - cy for n in names]])
+    f = A.T @ np.linalg.solve(A @ A.T, np.array([m * G0, 0.0, 0.0]))
+    return dict(zip(names, f))
+
+
+def size_struts(stick, tires):
+    """Struts sized for the parked loads and the limit landing: {name: Strut}, plus the design loads.
+
+    ``tires``: {'nose': [TireParameters, ...], 'main': [...]} (one per wheel of a strut).
+    One design per kind (nose, main) at the kind's largest parked oleo load; all six main
+    struts are the same part.
+    """
+    loads = parked_oleo_loads(stick)
+    out, design = {}, {}
+    for kind in ("nose", "main"):
+        group = [n for n in STRUTS if (n == "nose") == (kind == "nose")]
+        f_design = max(loads[n] for n in group)
+        base = make_strut(group[0], kind, f_design)
+        pin, rebound, _ = tune_pin(base, tires[kind], f_design, DESIGN_LANDING_FRACTION)
+        tuned = with_pin(base, pin, rebound)
+        design[kind] = dict(static_load=f_design, strut=tuned)
+        from dataclasses import replace
+        for n in group:
+            out[n] = replace(tuned, name=n, x=STRUTS[n][0], y=STRUTS[n][1])
+    return out, design, loads
