@@ -177,7 +177,8 @@ def rewrite_doc(path) -> bool:
     def table(m):
         return f"{m.group(1)}\n{SCHEMAS[m.group(2)].markdown()}\n{m.group(3)}"
 
-    new = re.sub(r"(<!-- schema:(aircraft[\w.]*) -->)\n.*?\n(<!-- /schema -->)", table, text, flags=re.S)
+    new = re.sub(r"(<!-- schema:(aircraft[\w.]*) -->)\n(?:(?!<!-- schema:).)*?(<!-- /schema -->)", table, text,
+                 flags=re.S)
     if new != text:
         Path(path).write_text(new, encoding="utf-8")
     return new != text
@@ -185,6 +186,12 @@ def rewrite_doc(path) -> bool:
 
 register()
 
-if __name__ == "__main__":
-    doc = sys.argv[1] if len(sys.argv) > 1 else Path(__file__).resolve().parents[3] / "docs" / "aircraft-format.md"
+def main(argv=None) -> None:
+    """``python -m taxi_sim.aircraft.keys [docs/aircraft-format.md]``: rewrite the doc's key tables."""
+    argv = sys.argv[1:] if argv is None else argv
+    doc = argv[0] if argv else Path(__file__).resolve().parents[3] / "docs" / "aircraft-format.md"
     print(("rewrote " if rewrite_doc(doc) else "up to date: ") + str(doc))
+
+
+if __name__ == "__main__":
+    main()
