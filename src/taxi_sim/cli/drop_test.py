@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .errors import InputError
+from ..errors import InputError
 
 
 def register(sub) -> None:
@@ -34,9 +34,9 @@ def register(sub) -> None:
 def cmd_drop_test(args) -> int:
     import difflib
 
-    from .aircraft import load_aircraft
-    from .droptest import drop_strut, plot_drop
-    from .units import to_si
+    from ..aircraft import load_aircraft
+    from ..droptest import drop_strut, plot_drop
+    from ..units import to_si
 
     speed = to_si(args.sink_speed, "speed", key="--sink-speed")
     if not speed > 0:

@@ -6,7 +6,7 @@ import json
 import math
 from pathlib import Path
 
-from .errors import InputError
+from ..errors import InputError
 
 
 def register(sub) -> None:
@@ -40,7 +40,7 @@ def report(ac) -> dict:
 
 
 def cmd_modes(args) -> int:
-    from .aircraft import load_aircraft
+    from ..aircraft import load_aircraft
 
     ac = load_aircraft(args.aircraft)
     rep = report(ac)
