@@ -232,10 +232,10 @@ def test_unfinished_run_is_plotted_with_its_status(runs, tmp_path, capsys):
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(data[: int(len(data) * 0.8)])
     run = read_mcap(cut)
-    assert run.status == "unfinished" and run.topics
+    assert run.status == "incomplete" and run.topics
     out = tmp_path / "cut.png"
     info = plot_runs([run], out)
-    assert "UNFINISHED" in info["title"] and magic_ok(out)
+    assert "INCOMPLETE" in info["title"] and magic_ok(out)
     assert "run stopped" in info["legend"]
     rc, text, err = cli(capsys, "plot", cut, runs["spring"], "-o", tmp_path / "cut2.png")
     assert rc == 0, err

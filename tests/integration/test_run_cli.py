@@ -23,17 +23,17 @@ def test_mcap_round_trip_matches_the_result(tmp_path):
     m = read_mcap(out)
     assert m.status == "ok" and r.ok
     assert set(m.topics) == set(r.topics)
-    np.testing.assert_array_equal(m["/stations"]["t"], r.times)
+    np.testing.assert_array_equal(m.times, r.times)
     for topic in ("/airframe", "/stations", "/strut/nose", "/wheel/main-left-o"):
         for field, values in r[topic].items():
             np.testing.assert_array_equal(m[topic][field], values, err_msg=f"{topic} {field}")
-    # each topic's schema lists exactly its fields, with JSON types
+    # each topic's schema lists exactly its fields, with their types
     for topic, fields in r.topics.items():
-        props = m.schemas[topic]["properties"]
+        props = m.schemas[topic]["fields"]
         assert set(props) == set(fields)
         for f, v in fields.items():
             expected = "boolean" if v.dtype == bool else "number"
-            assert props[f]["type"] == expected, (topic, f)
+            assert props[f] == expected, (topic, f)
     # the file explains itself
     for name in ("program", "scenario", "aircraft", "runway", "trim", "run_status"):
         assert name in m.metadata
@@ -124,7 +124,7 @@ def test_failed_run_exits_1_and_the_file_says_why(tmp_path, capsys, soft_stop_sc
     assert "bottomed through its stop" in captured.err
     m = read_mcap(out)
     assert m.status == "failed" and "strut nose" in m.reason
-    assert 0.1 < m["/stations"]["t"][-1] < 1.2
+    assert 0.1 < m.times[-1] < 1.2
 
 
 def test_check_command(capsys):

@@ -28,7 +28,7 @@ def test_a_wall_above_the_axle_stops_the_run(tmp_path, integrator):
     assert r.fault.time == pytest.approx(t_reach, abs=0.02)
     m = read_mcap(out)
     assert m.status == "failed" and m.reason == r.reason
-    assert m["/stations"]["t"][-1] <= r.fault.time + 1e-9
+    assert m.times[-1] <= r.fault.time + 1e-9
 
 
 def test_a_wheel_far_off_the_ground_stops_the_run(tmp_path):

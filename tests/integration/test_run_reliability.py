@@ -51,7 +51,7 @@ def test_sigterm_and_sigint_finish_the_file(tmp_path, sig, code, name):
     assert "Traceback" not in stderr and name in stderr
     run = read_mcap(out)
     assert run.status == "interrupted" and name in run.reason
-    t = run["/stations"]["t"]
+    t = run.times
     assert 0.1 < t[-1] < 60.0
     assert len(t) == int(round(t[-1] * 1000)) + 1  # every sample up to the interruption
     assert not Path(str(out) + ".partial").exists()
@@ -67,8 +67,8 @@ def test_sigkill_leaves_completed_chunks_that_the_reader_recovers(tmp_path):
     proc.communicate(timeout=30)
     assert not out.exists()
     run = read_mcap(partial)
-    assert run.status == "unfinished"
-    t = run["/stations"]["t"]
+    assert run.status == "incomplete"
+    t = run.times
     assert len(t) > 100 and t[-1] > 0.1
     assert (abs(run["/stations"]["pilot_accel_g"]) < 1e-3).all()
     # the inputs were written first and survive too

@@ -369,7 +369,7 @@ def _series(run, topic: str, field: str):
     y = np.asarray(y, dtype=float)
     if not y.size or not np.isfinite(y).any():
         return None
-    return np.asarray(data["t"], dtype=float), y
+    return np.asarray(run.times, dtype=float), y
 
 
 # ============================================================================ obstacles
@@ -396,8 +396,8 @@ def _obstacle_spans(run, wheels: list[str]):
     series = []
     for w in wheels:
         data = run.topics.get(f"/wheel/{w}")
-        if data and "x_m" in data and len(data["t"]):
-            series.append((np.asarray(data["t"], dtype=float), np.asarray(data["x_m"], dtype=float)))
+        if data and "x_m" in data and len(run.times):
+            series.append((np.asarray(run.times, dtype=float), np.asarray(data["x_m"], dtype=float)))
     spans = []
     for ob in obstacles:
         try:
@@ -619,8 +619,7 @@ def _default_title(runs):
 
 
 def _last_time(run):
-    ends = [float(d["t"][-1]) for d in run.topics.values() if len(d.get("t", ()))]
-    return max(ends) if ends else None
+    return float(run.times[-1]) if len(run.times) else None
 
 
 def _status_lines(runs, labels):
@@ -631,7 +630,7 @@ def _status_lines(runs, labels):
             continue
         last = _last_time(r)
         upto = f"data to t = {last:.3f} s" if last is not None else "no data"
-        if r.status == "unfinished":
+        if r.status == "incomplete":
             why = "the file has no footer: its writer stopped"
         else:
             why = _short(r.reason, 70) if r.reason else ""

@@ -1,0 +1,391 @@
+"""Reading MCAP files into a :class:`~taxi_sim.history.TimeHistory`, chunk by chunk with numpy.
+
+The file is read once from the start, record by record (MCAP spec,
+https://mcap.dev/spec), chunk CRCs checked. Each chunk's messages are found
+from its Message Index records (or, when those are missing or do not cover
+the chunk, by walking its records) and decoded per channel:
+
+* protobuf messages in the writer's fixed layout (:mod:`.protobuf`): one
+  ``np.frombuffer`` view per run of consecutive messages, no Python per message;
+* any other protobuf message of a flat proto3 type, and JSON messages (the
+  files of taxi-sim 0.1), message by message (slower, :mod:`.decode`).
+
+A file without a footer (its writer was killed, or is still writing) is read
+up to its last complete record and has status ``'incomplete'``; all topics
+are cut to the number of samples every topic has. Anything that is not a
+flat time history taxi-sim can read gives one :class:`~taxi_sim.errors.InputError`
+naming the file, the topic and what is wrong.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import struct
+import zlib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+from ..fileio import read_bytes
+from ..history import TimeHistory
+from . import decode
+from .writer import MAGIC, RUN_STATUS
+
+__all__ = ["McapRun", "read_mcap"]
+
+#: Largest MCAP file read into memory [bytes].
+MAX_MCAP_BYTES = 8 << 30
+
+_OP_HEADER, _OP_FOOTER, _OP_SCHEMA, _OP_CHANNEL, _OP_MESSAGE, _OP_CHUNK = 1, 2, 3, 4, 5, 6
+_OP_MESSAGE_INDEX, _OP_ATTACHMENT, _OP_METADATA, _OP_DATA_END = 7, 9, 12, 15
+
+
+@dataclass
+class McapRun(TimeHistory):
+    """A :class:`TimeHistory` read from an MCAP file, with what the file adds.
+
+    Attributes
+    ----------
+    path : str
+        The file read.
+    times_ns : numpy.ndarray
+        ``log_time`` of the samples [ns] (int64); ``times`` is ``times_ns / 1e9``.
+    schemas : dict
+        Topic -> ``{"name", "encoding", "fields": {field: JSON type}}``.
+    attachments, attachment_media_types : dict
+        Attachment contents (bytes) and media types by name.
+    complete : bool
+        True if reading reached the footer and the closing magic.
+    library, profile : str
+        From the MCAP header.
+    chunk_count : int
+        Chunks read.
+    """
+
+    path: str = ""
+    times_ns: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    schemas: dict = field(default_factory=dict)
+    attachments: dict = field(default_factory=dict)
+    attachment_media_types: dict = field(default_factory=dict)
+    complete: bool = False
+    library: str = ""
+    profile: str = ""
+    chunk_count: int = 0
+
+    @property
+    def wheel_strut(self) -> dict:
+        """Wheel name -> strut name, from the ``aircraft`` metadata record (JSON text)."""
+        value = self.metadata.get("aircraft", {}).get("wheel_strut")
+        try:
+            value = json.loads(value) if isinstance(value, str) else value
+        except ValueError:
+            return {}
+        return dict(value) if isinstance(value, dict) else {}
+
+
+def read_mcap(path: str | os.PathLike) -> McapRun:
+    """Read a taxi-sim MCAP file, finished or not.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    McapRun
+        ``status``: the ``run_status`` record's status (``'ok'``, ``'failed'``,
+        ``'interrupted'``; ``'unknown'`` without one), or ``'incomplete'`` when
+        reading did not reach the footer (``reason`` says where it stopped).
+
+    Raises
+    ------
+    InputError
+        The file cannot be read, is not an MCAP file, or holds a channel that
+        is not a flat time history in protobuf or JSON (with the topic and why).
+    """
+    path = os.fspath(path)
+    data = read_bytes(path, "MCAP file", MAX_MCAP_BYTES)
+    if not data.startswith(MAGIC):
+        what = "an empty file" if not data else f"{len(data)} bytes that do not start with the MCAP magic"
+        raise InputError(f"not an MCAP file ({what}); expected a file written by taxi-sim run", file=path)
+    return _Reader(path, data).read()
+
+
+class _Reader:
+    """One pass over the records of a file held in memory."""
+
+    def __init__(self, path: str, data: bytes):
+        self.path, self.data = path, data
+        self.view = memoryview(data)
+        self.schemas: dict[int, tuple[str, str, bytes]] = {}
+        self.decoders: dict[int, decode.ChannelDecoder] = {}
+        self.metadata: dict[str, dict] = {}
+        self.attachments: dict[str, bytes] = {}
+        self.media_types: dict[str, str] = {}
+        self.header = ("", "")
+        self.chunk_count = 0
+        self.pending = None  # (chunk bytes, {channel: index bytes}) awaiting its message indexes
+
+    # ------------------------------------------------------------------ top level
+    def read(self) -> McapRun:
+        data, n = self.data, len(self.data)
+        pos, complete, stop = len(MAGIC), False, None
+        in_summary = False
+        while True:
+            if pos == n:
+                stop = "end of data"
+                break
+            if pos + 9 > n:
+                stop = "a record header cut short"
+                break
+            op = data[pos]
+            length = int.from_bytes(data[pos + 1:pos + 9], "little")
+            end = pos + 9 + length
+            if end > n:
+                stop = f"a record (opcode {op:#04x}) of {length} bytes cut short"
+                break
+            body = self.view[pos + 9:end]
+            if op != _OP_MESSAGE_INDEX:
+                self._flush_chunk()
+            try:
+                if op == _OP_FOOTER:
+                    complete = data[end:end + len(MAGIC)] == MAGIC
+                    stop = None if complete else "no closing magic after the footer"
+                    pos = end
+                    break
+                if op == _OP_DATA_END:
+                    in_summary = True
+                elif not in_summary:
+                    self._record(op, body)
+            except (struct.error, ValueError, IndexError, UnicodeDecodeError) as err:
+                stop = f"a damaged record (opcode {op:#04x}): {err}"
+                break
+            pos = end
+        self._flush_chunk()
+        return self._result(complete, pos, stop)
+
+    def _record(self, op: int, body) -> None:
+        if op == _OP_CHUNK:
+            self._chunk(body)
+        elif op == _OP_MESSAGE_INDEX:
+            if self.pending is not None:
+                cid, size = struct.unpack_from("<HI", body, 0)
+                self.pending[1][cid] = bytes(body[6:6 + size])
+        elif op == _OP_MESSAGE:
+            cid, _, log_time = struct.unpack_from("<HIQ", body, 0)
+            dec = self._decoder(cid)
+            try:
+                dec.add_loose(log_time, bytes(body[22:]))
+            except decode.Unreadable as err:
+                raise InputError(f"topic {dec.topic!r}: {err}", file=self.path) from None
+        else:
+            self._other(op, body)
+
+    def _other(self, op: int, body) -> None:
+        """Header, schema, channel, metadata and attachment records (also inside chunks)."""
+        if op == _OP_HEADER:
+            profile, p = _string(body, 0)
+            library, _ = _string(body, p)
+            self.header = (profile, library)
+        elif op == _OP_SCHEMA:
+            sid = struct.unpack_from("<H", body, 0)[0]
+            name, p = _string(body, 2)
+            encoding, p = _string(body, p)
+            size = struct.unpack_from("<I", body, p)[0]
+            self.schemas[sid] = (name, encoding, bytes(body[p + 4:p + 4 + size]))
+        elif op == _OP_CHANNEL:
+            cid, sid = struct.unpack_from("<HH", body, 0)
+            topic, p = _string(body, 4)
+            encoding, _ = _string(body, p)
+            if cid not in self.decoders:
+                schema = self.schemas.get(sid) if sid else None
+                try:
+                    self.decoders[cid] = decode.ChannelDecoder(topic, encoding, schema)
+                except decode.Unreadable as err:
+                    raise InputError(f"topic {topic!r}: {err}", file=self.path) from None
+        elif op == _OP_METADATA:
+            name, p = _string(body, 0)
+            self.metadata[name] = _string_map(body, p)
+        elif op == _OP_ATTACHMENT:
+            _, _ = struct.unpack_from("<QQ", body, 0)
+            name, p = _string(body, 16)
+            media, p = _string(body, p)
+            size = struct.unpack_from("<Q", body, p)[0]
+            self.attachments[name] = bytes(body[p + 8:p + 8 + size])
+            self.media_types[name] = media
+
+    def _decoder(self, cid: int) -> decode.ChannelDecoder:
+        try:
+            return self.decoders[cid]
+        except KeyError:
+            raise InputError(f"a message on channel {cid}, which no channel record declares",
+                             file=self.path) from None
+
+    # ------------------------------------------------------------------ chunks
+    def _chunk(self, body) -> None:
+        start, end, size, crc = struct.unpack_from("<QQQI", body, 0)
+        compression, p = _string(body, 28)
+        n = struct.unpack_from("<Q", body, p)[0]
+        raw = body[p + 8:p + 8 + n]
+        if len(raw) != n:
+            raise ValueError("chunk records cut short")
+        if compression == "":
+            records = bytes(raw)
+        elif compression == "zstd":
+            import zstandard
+
+            try:
+                records = zstandard.ZstdDecompressor().decompress(raw, max_output_size=size)
+            except zstandard.ZstdError as err:
+                raise ValueError(f"zstd: {err}") from None
+        elif compression == "lz4":
+            try:
+                import lz4.frame
+            except ImportError:
+                raise InputError("has lz4-compressed chunks; install the lz4 package to read it",
+                                 file=self.path) from None
+            records = lz4.frame.decompress(bytes(raw))
+        else:
+            raise InputError(f"chunk compression {compression!r} is not zstd, lz4 or none", file=self.path)
+        if len(records) != size:
+            raise ValueError(f"chunk holds {len(records)} bytes, its record says {size}")
+        if crc and zlib.crc32(records) != crc:
+            raise ValueError("chunk CRC mismatch")
+        self.chunk_count += 1
+        self.pending = (records, {})
+
+    def _flush_chunk(self) -> None:
+        """Decode the chunk read last, with its message indexes if they cover it."""
+        if self.pending is None:
+            return
+        records, indexes = self.pending
+        self.pending = None
+        chunk = np.frombuffer(records, dtype=np.uint8)
+        found = self._indexed(chunk, indexes)
+        if found is None:
+            found = self._walk(records)
+        for cid, offsets in found.items():
+            dec = self._decoder(cid)
+            try:
+                dec.add(chunk, offsets)
+            except decode.Unreadable as err:
+                raise InputError(f"topic {dec.topic!r}: {err}", file=self.path) from None
+
+    def _indexed(self, chunk: np.ndarray, indexes: dict):
+        """Channel -> message offsets from the message indexes, or None if they do not cover the chunk."""
+        if not indexes:
+            return None
+        found, covered = {}, 0
+        for cid, raw in indexes.items():
+            if cid not in self.decoders or len(raw) % 16:
+                return None
+            offsets = np.frombuffer(raw, dtype="<u8").reshape(-1, 2)[:, 1].astype(np.int64)
+            if offsets.size == 0:
+                continue
+            if offsets.min() < 0 or offsets.max() + 31 > chunk.size:
+                return None
+            if not (chunk[offsets] == _OP_MESSAGE).all():
+                return None
+            cids = chunk[offsets + 9].astype(np.uint16) | (chunk[offsets + 10].astype(np.uint16) << 8)
+            if not (cids == cid).all():
+                return None
+            covered += int(_u64_at(chunk, offsets + 1).sum()) + 9 * offsets.size
+            found[cid] = offsets
+        return found if covered == chunk.size else None
+
+    def _walk(self, records: bytes) -> dict:
+        """Channel -> message offsets, by reading each record of the chunk (other records handled)."""
+        found: dict[int, list] = {}
+        pos, n, view = 0, len(records), memoryview(records)
+        while pos < n:
+            if pos + 9 > n:
+                raise ValueError("a record inside a chunk is cut short")
+            op = records[pos]
+            length = int.from_bytes(records[pos + 1:pos + 9], "little")
+            end = pos + 9 + length
+            if end > n:
+                raise ValueError("a record inside a chunk is cut short")
+            if op == _OP_MESSAGE:
+                if length < 22:
+                    raise ValueError("a message record shorter than its header")
+                found.setdefault(int.from_bytes(records[pos + 9:pos + 11], "little"), []).append(pos)
+            else:
+                self._other(op, view[pos + 9:end])
+            pos = end
+        for cid in found:
+            self._decoder(cid)
+        return {cid: np.array(o, dtype=np.int64) for cid, o in found.items()}
+
+    # ------------------------------------------------------------------ result
+    def _result(self, complete: bool, pos: int, stop: str | None) -> McapRun:
+        profile, library = self.header
+        by_topic: dict[str, list] = {}
+        for cid, dec in self.decoders.items():
+            by_topic.setdefault(dec.topic, []).append(dec)
+        topics, times, schemas = {}, {}, {}
+        for topic, decs in by_topic.items():
+            try:
+                ns, cols = decode.merge([d.result() for d in decs])
+            except decode.Unreadable as err:
+                raise InputError(f"topic {topic!r}: {err}", file=self.path) from None
+            topics[topic], times[topic] = cols, ns
+            schemas[topic] = decs[0].describe()
+        common = min((len(t) for t in times.values()), default=0)
+        ref_topic = next(iter(times), None)
+        ref = times[ref_topic][:common] if ref_topic is not None else np.zeros(0, dtype=np.int64)
+        for topic, t in times.items():
+            if not np.array_equal(t[:common], ref):
+                raise InputError(f"topics {ref_topic!r} and {topic!r} are sampled at different times; "
+                                 "taxi-sim reads files whose topics share their sample times (written by "
+                                 "taxi-sim run)", file=self.path)
+            if len(t) != common:
+                topics[topic] = {k: v[:common] for k, v in topics[topic].items()}
+        status_rec = self.metadata.get(RUN_STATUS)
+        if complete:
+            status = status_rec.get("status", "unknown") if status_rec else "unknown"
+            reason = status_rec.get("reason", "") if status_rec else ""
+        else:
+            status = "incomplete"
+            note = f"; its run_status record says {status_rec.get('status')!r}" if status_rec else ""
+            reason = (f"no footer: reading stopped at byte {pos} ({stop}); {self.chunk_count} complete "
+                      f"chunks recovered{note}")
+        return McapRun(times=ref / 1e9, topics=topics, metadata=self.metadata, status=status, reason=reason,
+                       peaks=_json_record(status_rec, "peaks"), stats=_json_record(status_rec, "stats"),
+                       path=self.path, times_ns=ref, schemas=schemas, attachments=self.attachments,
+                       attachment_media_types=self.media_types, complete=complete, library=library,
+                       profile=profile, chunk_count=self.chunk_count)
+
+
+def _u64_at(chunk: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """Little-endian uint64 at each offset of a byte array."""
+    return chunk[offsets[:, None] + np.arange(8)].copy().view("<u8").ravel()
+
+
+def _string(body, pos: int) -> tuple[str, int]:
+    size = struct.unpack_from("<I", body, pos)[0]
+    end = pos + 4 + size
+    if end > len(body):
+        raise ValueError("string past the end of its record")
+    return str(body[pos + 4:end], "utf-8"), end
+
+
+def _string_map(body, pos: int) -> dict:
+    size = struct.unpack_from("<I", body, pos)[0]
+    end, pos, out = pos + 4 + size, pos + 4, {}
+    if end > len(body):
+        raise ValueError("map past the end of its record")
+    while pos < end:
+        k, pos = _string(body, pos)
+        v, pos = _string(body, pos)
+        out[k] = v
+    return out
+
+
+def _json_record(record, key: str) -> dict:
+    try:
+        value = json.loads(record[key]) if record and key in record else {}
+    except ValueError:
+        return {}
+    return value if isinstance(value, dict) else {}

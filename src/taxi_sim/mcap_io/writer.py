@@ -1,0 +1,720 @@
+"""The MCAP writer: zstd chunks of fixed-layout protobuf messages packed with numpy.
+
+File layout (MCAP spec, https://mcap.dev/spec):
+
+* header; then each Schema and Channel record in the data section as the topic
+  is declared (before any of its messages), metadata records and attachments
+  as they are added;
+* chunks of Message records, zstd-compressed, each followed by its Message
+  Index records; a chunk is closed as soon as it grows past ``chunk_size``
+  bytes (uncompressed), exactly where the reference ``mcap`` writer would
+  close it, and is then written and flushed at once;
+* at :meth:`McapWriter.finish`: the ``run_status`` metadata record, Data End,
+  the summary (schemas, channels, statistics, chunk, attachment and metadata
+  indexes, summary offsets), footer, magic.
+
+Messages are protobuf (:mod:`.protobuf`): one FileDescriptorSet schema per
+kind of topic (``/strut/nose`` and ``/strut/main-left-1`` share
+``taxi_sim.Strut``), every field written in a fixed layout, so that a batch of
+messages is one numpy structured array filled column by column; the records
+(opcode, length, channel, sequence, ``log_time`` = ``publish_time`` =
+simulated time in integer ns) are part of the same array. NaN is written as
+NaN (a protobuf double): the spring model's tire pressure is NaN.
+
+Crash safety: every completed chunk, metadata record and attachment is handed
+to the operating system when it is complete (the file is flushed), so a
+process killed with SIGKILL leaves a file whose complete chunks the reader
+recovers; only the chunk in progress is lost. Nothing is fsync'ed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import operator
+import os
+import re
+import struct
+import zlib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from mcap.data_stream import RecordBuilder
+from mcap.opcode import Opcode
+from mcap.records import (Attachment, AttachmentIndex, Channel, ChunkIndex, DataEnd, Footer, Header,
+                          Metadata, MetadataIndex, Schema, Statistics, SummaryOffset)
+
+from .. import __version__
+from . import protobuf as pb
+
+__all__ = ["FIELD_TYPES", "MAGIC", "RUN_STATUS", "McapWriter", "as_text"]
+
+#: Field types accepted by :meth:`McapWriter.add_topic`.
+FIELD_TYPES = ("number", "integer", "boolean", "string")
+#: Name of the metadata record written by :meth:`McapWriter.finish`.
+RUN_STATUS = "run_status"
+#: Package of every message type.
+SCHEMA_PACKAGE = "taxi_sim"
+#: MCAP magic bytes (start and end of a file).
+MAGIC = b"\x89MCAP0\r\n"
+#: Message encoding and schema encoding of every channel.
+ENCODING = "protobuf"
+#: zstd level of the chunks (1: fastest; 3 gives 2 % smaller files for 40 % more time).
+ZSTD_LEVEL = 1
+
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_SEGMENT_CLEAN = re.compile(r"[^0-9A-Za-z]+")
+_HEADER = 31  # Message record: opcode 1, length 8, channel 2, sequence 4, log time 8, publish time 8
+_RECORD_DTYPE = [("h_op", "u1"), ("h_len", "<u8"), ("h_ch", "<u2"), ("h_seq", "<u4"),
+                 ("h_log", "<u8"), ("h_pub", "<u8")]
+
+
+def time_ns(time_s: Any) -> int:
+    """Simulated time in seconds -> integer nanoseconds (``round(t * 1e9)``)."""
+    t = float(time_s)
+    if not math.isfinite(t) or t < 0.0:
+        raise ValueError(f"time must be finite and non-negative, got {time_s!r}")
+    return round(t * 1e9)
+
+
+def _plain(value: Any) -> Any:
+    """Plain JSON-encodable Python: numpy -> Python, NaN -> None, paths -> str."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    elif isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, (str, int, bool)) or value is None:
+        return value
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, set, frozenset)):
+        return [_plain(v) for v in value]
+    if isinstance(value, os.PathLike):
+        return os.fspath(value)
+    return str(value)
+
+
+def as_text(value: Any) -> str:
+    """A metadata value as a string: strings unchanged, anything else as compact JSON."""
+    if isinstance(value, str):
+        return value
+    return json.dumps(_plain(value), separators=(",", ":"), allow_nan=False)
+
+
+def _camel(segment: str) -> str:
+    words = [w for w in _SEGMENT_CLEAN.split(segment) if w]
+    name = "".join(w[:1].upper() + w[1:] for w in words) or "Topic"
+    return name if name[0].isalpha() else "T" + name
+
+
+def schema_names(topic: str) -> tuple[str, str]:
+    """Message type names of a topic: from its first path segment, and from its full path.
+
+    ``/strut/nose`` -> ``("taxi_sim.Strut", "taxi_sim.StrutNose")``.
+    """
+    segments = [s for s in topic.split("/") if s]
+    if not segments or not any(_SEGMENT_CLEAN.sub("", s) for s in segments):
+        raise ValueError(f"topic {topic!r} has no name")
+    return (f"{SCHEMA_PACKAGE}.{_camel(segments[0])}",
+            f"{SCHEMA_PACKAGE}." + "".join(_camel(s) for s in segments))
+
+
+@dataclass
+class _Topic:
+    """What the writer keeps per topic: its channel, fields and record layout."""
+
+    channel_id: int
+    names: tuple
+    types: tuple
+    name_set: frozenset
+    size: int = 0                      # bytes of one Message record (0: no fixed layout)
+    template: np.ndarray | None = None  # one record with the constant bytes in place
+    dtype: np.dtype | None = None       # structured view of one record
+    sequence: int = 0
+
+
+@dataclass
+class _Chunk:
+    """The chunk being built: its bytes so far and, per channel, where its messages are."""
+
+    used: int = 0
+    start: int = 0
+    end: int = 0
+    count: int = 0
+    index: dict = field(default_factory=dict)  # channel id -> list of (ns array, offsets array)
+
+
+class McapWriter:
+    """Streaming MCAP sink: zstd chunks of protobuf messages, one schema per kind of topic.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Output file.
+    chunk_size : int, optional
+        Uncompressed size [bytes] past which a chunk is closed, compressed and
+        written. Smaller chunks lose less data if the process is killed.
+    profile : str, optional
+        MCAP header profile (empty: none).
+    atomic : bool, optional
+        If true (default), write ``path + ".partial"`` and rename it to
+        ``path`` in :meth:`finish` (whatever the status: the ``run_status``
+        record says why a run stopped). If the process is killed, ``path`` is
+        untouched and the recoverable data is in ``path + ".partial"``.
+    zstd_level : int, optional
+        zstd compression level of the chunks.
+
+    Attributes
+    ----------
+    path, write_path : str
+        Final path, and the path being written.
+    message_count : int
+        Messages written.
+    status : str or None
+        Status recorded by :meth:`finish`, None while the file is open.
+    """
+
+    def __init__(self, path: str | os.PathLike, *, chunk_size: int = 1 << 20, profile: str = "",
+                 atomic: bool = True, zstd_level: int = ZSTD_LEVEL):
+        import zstandard
+
+        if int(chunk_size) <= 0:
+            raise ValueError(f"chunk_size must be positive, got {chunk_size!r}")
+        self.path = os.fspath(path)
+        self.atomic = bool(atomic)
+        self.write_path = self.path + ".partial" if self.atomic else self.path
+        self.chunk_size = int(chunk_size)
+        self.message_count = 0
+        self.status: str | None = None
+        self._zstd = zstandard.ZstdCompressor(level=int(zstd_level))
+        self._topics: dict[str, _Topic] = {}
+        self._schemas: dict[str, tuple[int, bytes]] = {}
+        self._schema_records: list[Schema] = []
+        self._channels: list[Channel] = []
+        self._chunk_indexes: list[ChunkIndex] = []
+        self._attachment_indexes: list[AttachmentIndex] = []
+        self._metadata_indexes: list[MetadataIndex] = []
+        self._channel_counts: dict[int, int] = {}
+        self._time_range: list[int] | None = None
+        self._buf = np.empty(self.chunk_size + 4096, dtype=np.uint8)
+        self._chunk = _Chunk()
+        self._ns_cache: tuple = (None, None)
+        self._finished = False
+        self._pos = 0
+        self._file = open(self.write_path, "wb")
+        try:
+            b = RecordBuilder()
+            Header(profile=profile, library=f"taxi-sim {__version__}").write(b)
+            self._write(MAGIC + b.end())
+        except BaseException:
+            self._file.close()
+            os.unlink(self.write_path)
+            raise
+
+    # ------------------------------------------------------------------ context
+    def __enter__(self) -> McapWriter:
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        if self._finished:
+            return False
+        if exc_type is None:
+            self.finish("ok")
+            return False
+        status = "interrupted" if issubclass(exc_type, KeyboardInterrupt) else "failed"
+        text = str(exc)
+        reason = f"{exc_type.__name__}: {text}" if text else exc_type.__name__
+        try:
+            self.finish(status, reason)
+        except Exception as err:  # keep the original exception the one that propagates
+            exc.add_note(f"taxi-sim could not finish the MCAP file {self.write_path}: {err!r}")
+        return False
+
+    # ------------------------------------------------------------------ low level
+    def _write(self, data) -> None:
+        """Hand bytes to the operating system at once (completed records only)."""
+        self._file.write(data)
+        self._file.flush()
+        self._pos += len(data)
+
+    def _check_open(self) -> None:
+        if self._finished:
+            raise RuntimeError(f"MCAP file {self.path} is already finished")
+
+    # ------------------------------------------------------------------ topics
+    def add_topic(self, topic: str, fields: Mapping[str, str], *, title: str | None = None,
+                  descriptions: Mapping[str, str] | None = None) -> None:
+        """Declare a topic: its fields, their types, and its schema.
+
+        Parameters
+        ----------
+        topic : str
+            Topic name, e.g. ``"/strut/nose"``. Its message type is named after
+            the first path segment (``taxi_sim.Strut``) and shared by every topic
+            with that segment and the same fields; a topic whose fields differ
+            gets a type named after its full path (``taxi_sim.StrutOdd``).
+        fields : mapping of str to str
+            Field name (a protobuf identifier: letters, digits, ``_``) -> type,
+            one of ``"number"``, ``"integer"``, ``"boolean"``, ``"string"``, in
+            the order of the field numbers.
+        title : str, optional
+            Stored in the channel's metadata (``title``).
+        descriptions : mapping of str to str, optional
+            Field name -> description, stored as the fields' comments in the schema.
+
+        Raises
+        ------
+        ValueError
+            If the topic exists, or a field name, type or description key is bad.
+        """
+        self._check_open()
+        if not isinstance(topic, str) or not topic:
+            raise ValueError(f"topic must be a non-empty string, got {topic!r}")
+        if topic in self._topics:
+            raise ValueError(f"topic {topic!r} is already declared")
+        if not fields:
+            raise ValueError(f"topic {topic!r} needs at least one field")
+        for name, kind in fields.items():
+            if not isinstance(name, str) or not _IDENT.match(name):
+                raise ValueError(f"topic {topic!r}: field name {name!r} is not an identifier "
+                                 "(letters, digits and '_', not starting with a digit)")
+            if kind not in FIELD_TYPES:
+                raise ValueError(f"topic {topic!r}, field {name!r}: type must be one of "
+                                 f"{FIELD_TYPES}, got {kind!r}")
+        descriptions = {k: str(v) for k, v in (descriptions or {}).items()}
+        unknown = set(descriptions) - set(fields)
+        if unknown:
+            raise ValueError(f"topic {topic!r}: descriptions for unknown fields {sorted(unknown)}")
+        short, long = schema_names(topic)
+        schema_id = self._schema_id(dict(fields), descriptions, short, long)
+        channel = Channel(id=len(self._channels) + 1, topic=topic, message_encoding=ENCODING,
+                          metadata={"title": str(title)} if title else {}, schema_id=schema_id)
+        b = RecordBuilder()
+        channel.write(b)
+        self._write(b.end())
+        self._channels.append(channel)
+        names = tuple(fields)
+        spec = _Topic(channel.id, names, tuple(fields[n] for n in names), frozenset(names))
+        lay = pb.layout([(n, pb.PROTO_TYPE[fields[n]]) for n in names])
+        if lay is not None:
+            spec.size = _HEADER + lay.size
+            template = bytearray(struct.pack("<BQHIQQ", Opcode.MESSAGE, spec.size - 9, channel.id,
+                                             0, 0, 0)) + lay.template
+            spec.template = np.frombuffer(bytes(template), dtype=np.uint8)
+            spec.dtype = np.dtype({
+                "names": [n for n, _ in _RECORD_DTYPE] + [f"v{i}" for i in range(len(names))],
+                "formats": [f for _, f in _RECORD_DTYPE] + [lay.dtypes[n] for n in names],
+                "offsets": [0, 1, 9, 11, 15, 23] + [_HEADER + lay.offsets[n] for n in names],
+                "itemsize": spec.size})
+        self._topics[topic] = spec
+        self._channel_counts[channel.id] = 0
+
+    def _schema_id(self, fields, descriptions, short: str, long: str) -> int:
+        candidates, suffix = [short, long], 2
+        while True:
+            for name in candidates:
+                data = pb.descriptor_set(name, fields, descriptions)
+                known = self._schemas.get(name)
+                if known is None:
+                    schema = Schema(id=len(self._schema_records) + 1, name=name, encoding=ENCODING,
+                                    data=data)
+                    b = RecordBuilder()
+                    schema.write(b)
+                    self._write(b.end())
+                    self._schema_records.append(schema)
+                    self._schemas[name] = (schema.id, data)
+                    return schema.id
+                if known[1] == data:
+                    return known[0]
+            candidates = [f"{long}{suffix}"]
+            suffix += 1
+
+    def _spec(self, topic: str) -> _Topic:
+        self._check_open()
+        try:
+            return self._topics[topic]
+        except KeyError:
+            raise ValueError(f"topic {topic!r} is not declared (add_topic first)") from None
+
+    def _check_names(self, spec: _Topic, topic: str, given) -> None:
+        if given != spec.name_set:
+            given = set(given)
+            missing = sorted(spec.name_set - given)
+            extra = sorted(given - spec.name_set)
+            raise ValueError(f"topic {topic!r}: missing fields {missing}, unknown fields {extra}")
+
+    # ------------------------------------------------------------------ messages
+    def write(self, topic: str, time_s: float, values: Mapping[str, Any]) -> None:
+        """Write one message (the same bytes as :meth:`write_many` with one row).
+
+        Parameters
+        ----------
+        topic : str
+            A declared topic.
+        time_s : float
+            Simulated time [s], finite and non-negative; ``round(time_s * 1e9)``
+            ns in ``log_time`` and ``publish_time``.
+        values : mapping
+            One value per declared field. An integer field accepts an integral float.
+
+        Raises
+        ------
+        ValueError
+            Bad time, missing or unknown fields, a non-integral integer value.
+        TypeError
+            A value of the wrong kind (a string for a number, 1 for a boolean).
+        """
+        spec = self._spec(topic)
+        time_ns(time_s)
+        self._check_names(spec, topic, values.keys())
+        columns = {}
+        for name, kind in zip(spec.names, spec.types):
+            value = values[name]
+            where = f"topic {topic!r}, field {name!r}"
+            if kind == "number":
+                if isinstance(value, (str, bytes)):
+                    raise TypeError(f"{where}: number expected, got {value!r}")
+                columns[name] = np.array([float(value)])
+            elif kind == "integer":
+                columns[name] = np.array([_as_int(value, where)], dtype=np.int64)
+            elif kind == "boolean":
+                if not isinstance(value, (bool, np.bool_)):
+                    raise TypeError(f"{where}: boolean expected, got {value!r}")
+                columns[name] = np.array([bool(value)])
+            else:
+                if not isinstance(value, str):
+                    raise TypeError(f"{where}: string expected, got {value!r}")
+                columns[name] = np.array([value], dtype=object)
+        self.write_many(topic, [float(time_s)], columns)
+
+    def write_many(self, topic: str, times, columns: Mapping[str, Any]) -> None:
+        """Write many messages of one topic from column arrays, in row order.
+
+        Parameters
+        ----------
+        topic : str
+            A declared topic.
+        times : array_like, shape (n,)
+            Simulated times [s], finite and non-negative. The same array
+            object given for several topics is converted to ns once.
+        columns : mapping of str to array_like, shape (n,)
+            One column per declared field.
+
+        Raises
+        ------
+        ValueError
+            Bad times, missing or unknown fields, wrong column lengths,
+            non-integral values in an integer column.
+        TypeError
+            A column of the wrong kind.
+        """
+        spec = self._spec(topic)
+        ns = self._times_ns(times, topic)
+        if columns.keys() != spec.name_set:
+            self._check_names(spec, topic, columns.keys())
+        n = ns.size
+        arrays = [_column(columns[name], kind, n, topic, name)
+                  for name, kind in zip(spec.names, spec.types)]
+        start = 0
+        while start < n:
+            chunk = self._chunk
+            if spec.size:  # rows that fit before the chunk grows past chunk_size (then it closes)
+                stop = min(n, start + (self.chunk_size - chunk.used) // spec.size + 1)
+                self._pack(spec, ns, arrays, start, stop)
+            else:
+                stop = start + 1
+                self._pack_one(spec, ns, arrays, start)
+            start = stop
+            if self._chunk.used > self.chunk_size:
+                self._close_chunk()
+        spec.sequence += n
+        self.message_count += n
+        self._channel_counts[spec.channel_id] += n
+        if n:
+            lo, hi = int(ns.min()), int(ns.max())
+            tr = self._time_range
+            self._time_range = [lo, hi] if tr is None else [min(tr[0], lo), max(tr[1], hi)]
+
+    def _times_ns(self, times, topic: str) -> np.ndarray:
+        cached, ns = self._ns_cache
+        if cached is times and ns is not None:
+            return ns
+        t = np.asarray(times, dtype=np.float64)
+        if t.ndim != 1:
+            raise ValueError(f"topic {topic!r}: times must be one-dimensional, got shape {t.shape}")
+        if t.size and not (np.isfinite(t).all() and t.min() >= 0.0):
+            raise ValueError(f"topic {topic!r}: times must be finite and non-negative")
+        ns = np.rint(t * 1e9).astype(np.uint64)
+        self._ns_cache = (times, ns) if isinstance(times, np.ndarray) else (None, None)
+        return ns
+
+    def _room(self, nbytes: int) -> int:
+        """Offset where ``nbytes`` more bytes of the chunk go (the buffer grows if needed)."""
+        chunk = self._chunk
+        need = chunk.used + nbytes
+        if need > self._buf.size:
+            grown = np.empty(max(need, 2 * self._buf.size), dtype=np.uint8)
+            grown[:chunk.used] = self._buf[:chunk.used]
+            self._buf = grown
+        return chunk.used
+
+    def _pack(self, spec: _Topic, ns, arrays, start: int, stop: int) -> None:
+        """Rows [start, stop) of a fixed-layout topic -> Message records in the chunk."""
+        k = stop - start
+        size = spec.size
+        pos = self._room(k * size)
+        block = self._buf[pos:pos + k * size]
+        block.reshape(k, size)[:] = spec.template
+        rec = block.view(spec.dtype)
+        seq0 = spec.sequence + start
+        rec["h_seq"] = np.arange(seq0, seq0 + k, dtype=np.uint64).astype(np.uint32)
+        t = ns[start:stop]
+        rec["h_log"] = t
+        rec["h_pub"] = t
+        for i, a in enumerate(arrays):
+            rec[f"v{i}"] = a[start:stop]
+        self._note(spec.channel_id, t, pos + size * np.arange(k, dtype=np.uint64), pos + k * size)
+
+    def _pack_one(self, spec: _Topic, ns, arrays, row: int) -> None:
+        """One message of a topic without a fixed layout (it has a string field)."""
+        body = bytearray()
+        for number, (kind, a) in enumerate(zip(spec.types, arrays), start=1):
+            value = a[row]
+            if kind == "number":
+                body += pb.key(number, 1) + struct.pack("<d", float(value))
+            elif kind == "integer":
+                body += pb.key(number, 1) + struct.pack("<q", int(value))
+            elif kind == "boolean":
+                body += pb.key(number, 0) + (b"\x01" if value else b"\x00")
+            else:
+                text = str(value).encode("utf-8")
+                body += pb.key(number, 2) + pb.varint(len(text)) + text
+        t = int(ns[row])
+        rec = struct.pack("<BQHIQQ", Opcode.MESSAGE, 22 + len(body), spec.channel_id,
+                          (spec.sequence + row) % (1 << 32), t, t) + bytes(body)
+        pos = self._room(len(rec))
+        self._buf[pos:pos + len(rec)] = np.frombuffer(rec, dtype=np.uint8)
+        self._note(spec.channel_id, ns[row:row + 1], np.array([pos], dtype=np.uint64), pos + len(rec))
+
+    def _note(self, channel_id: int, t: np.ndarray, offsets: np.ndarray, used: int) -> None:
+        chunk = self._chunk
+        lo, hi = int(t.min()), int(t.max())
+        if chunk.count == 0:
+            chunk.start, chunk.end = lo, hi
+        else:
+            chunk.start, chunk.end = min(chunk.start, lo), max(chunk.end, hi)
+        chunk.count += len(t)
+        chunk.used = used
+        chunk.index.setdefault(channel_id, []).append((t, offsets))
+
+    def _close_chunk(self) -> None:
+        """Compress the chunk in progress, write it and its message indexes, flush."""
+        chunk = self._chunk
+        if chunk.count == 0:
+            return
+        data = self._buf[:chunk.used]
+        compressed = self._zstd.compress(data)
+        head = struct.pack("<QQQI", chunk.start, chunk.end, chunk.used, zlib.crc32(data))
+        head += struct.pack("<I", 4) + b"zstd" + struct.pack("<Q", len(compressed))
+        chunk_start = self._pos
+        record = struct.pack("<BQ", Opcode.CHUNK, len(head) + len(compressed)) + head
+        index_start = chunk_start + len(record) + len(compressed)
+        parts, offsets, pos = [], {}, index_start
+        for cid, entries in chunk.index.items():
+            pairs = np.empty((sum(len(t) for t, _ in entries), 2), dtype="<u8")
+            i = 0
+            for t, o in entries:
+                pairs[i:i + len(t), 0] = t
+                pairs[i:i + len(t), 1] = o
+                i += len(t)
+            body = pairs.tobytes()
+            rec = struct.pack("<BQHI", Opcode.MESSAGE_INDEX, 6 + len(body), cid, len(body)) + body
+            offsets[cid] = pos
+            pos += len(rec)
+            parts.append(rec)
+        self._file.write(record)
+        self._file.write(compressed)
+        self._pos += len(record) + len(compressed)
+        self._write(b"".join(parts))
+        self._chunk_indexes.append(ChunkIndex(
+            message_start_time=chunk.start, message_end_time=chunk.end,
+            chunk_start_offset=chunk_start, chunk_length=len(record) + len(compressed),
+            message_index_offsets=offsets, message_index_length=pos - index_start,
+            compression="zstd", compressed_size=len(compressed), uncompressed_size=chunk.used))
+        self._chunk = _Chunk()
+
+    # ------------------------------------------------------------------ records
+    def add_metadata(self, name: str, data: Mapping[str, Any]) -> None:
+        """Write a metadata record (a named map of strings; other values as compact JSON).
+
+        ``"run_status"`` is reserved for :meth:`finish`.
+        """
+        self._check_open()
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"metadata name must be a non-empty string, got {name!r}")
+        if name == RUN_STATUS:
+            raise ValueError(f"metadata name {RUN_STATUS!r} is reserved for finish()")
+        record = {}
+        for k, value in data.items():
+            if not isinstance(k, str):
+                raise TypeError(f"metadata {name!r}: keys must be strings, got {k!r}")
+            record[k] = as_text(value)
+        self._metadata(name, record)
+
+    def _metadata(self, name: str, record: dict) -> None:
+        b = RecordBuilder()
+        Metadata(name=name, metadata=record).write(b)
+        data = b.end()
+        self._metadata_indexes.append(MetadataIndex(offset=self._pos, length=len(data), name=name))
+        self._write(data)
+
+    def add_attachment(self, name: str, data: bytes | str, media_type: str = "application/yaml",
+                       time_s: float = 0.0) -> None:
+        """Attach a file (an input YAML, a profile CSV); text is stored as UTF-8.
+
+        ``time_s`` is the attachment's log time; its create time is 0 (unknown),
+        which keeps output files reproducible.
+        """
+        self._check_open()
+        if isinstance(data, str):
+            data = data.encode("utf-8")
+        elif isinstance(data, (bytearray, memoryview)):
+            data = bytes(data)
+        elif not isinstance(data, bytes):
+            raise TypeError(f"attachment {name!r}: bytes or str expected, "
+                            f"got {type(data).__name__}")
+        log_time = time_ns(time_s)
+        b = RecordBuilder()
+        Attachment(create_time=0, log_time=log_time, name=str(name), media_type=str(media_type),
+                   data=data).write(b)
+        rec = b.end()
+        self._attachment_indexes.append(AttachmentIndex(
+            offset=self._pos, length=len(rec), log_time=log_time, create_time=0,
+            data_size=len(data), name=str(name), media_type=str(media_type)))
+        self._write(rec)
+
+    def flush(self) -> None:
+        """Close the chunk in progress: every message written so far survives a kill."""
+        self._check_open()
+        self._close_chunk()
+        self._file.flush()
+
+    def finish(self, status: str = "ok", reason: str | None = None,
+               extra: Mapping[str, Any] | None = None) -> None:
+        """Record how the run ended, write the summary and footer, close (and rename) the file.
+
+        Writes the metadata record ``run_status`` with ``status``, ``reason``
+        (empty if None), ``message_count``, ``taxi_sim_version`` and the items
+        of ``extra`` (non-strings as JSON; they cannot override those keys).
+        Calling it again does nothing.
+        """
+        if self._finished:
+            return
+        self._finished = True
+        record = {str(k): as_text(v) for k, v in (extra or {}).items()}
+        record.update({"status": str(status), "reason": "" if reason is None else str(reason),
+                       "message_count": str(self.message_count), "taxi_sim_version": __version__})
+        try:
+            self._close_chunk()  # every message precedes the record
+            self._metadata(RUN_STATUS, record)
+            self._write(self._summary())
+        finally:
+            self._file.close()
+        self.status = str(status)
+        if self.atomic:
+            os.replace(self.write_path, self.path)
+
+    def _summary(self) -> bytes:
+        """Data End, the summary section, the footer and the closing magic."""
+        b = RecordBuilder()
+        DataEnd(data_section_crc=0).write(b)
+        data_end = b.end()
+        start = self._pos + len(data_end)
+        tr = self._time_range or [0, 0]
+        groups = [
+            (Opcode.SCHEMA, self._schema_records), (Opcode.CHANNEL, self._channels),
+            (Opcode.STATISTICS, [Statistics(
+                message_count=self.message_count, schema_count=len(self._schema_records),
+                channel_count=len(self._channels), attachment_count=len(self._attachment_indexes),
+                metadata_count=len(self._metadata_indexes), chunk_count=len(self._chunk_indexes),
+                message_start_time=tr[0], message_end_time=tr[1],
+                channel_message_counts=dict(self._channel_counts))]),
+            (Opcode.CHUNK_INDEX, self._chunk_indexes),
+            (Opcode.ATTACHMENT_INDEX, self._attachment_indexes),
+            (Opcode.METADATA_INDEX, self._metadata_indexes)]
+        s = RecordBuilder()
+        offsets = []
+        for opcode, records in groups:
+            g0 = s.count
+            for r in records:
+                r.write(s)
+            offsets.append(SummaryOffset(group_opcode=opcode, group_start=start + g0,
+                                         group_length=s.count - g0))
+        offset_start = start + s.count
+        for o in offsets:
+            o.write(s)
+        summary = s.end()
+        crc = zlib.crc32(summary)
+        crc = zlib.crc32(struct.pack("<BQQQ", Opcode.FOOTER, 20, start, offset_start), crc)
+        f = RecordBuilder()
+        Footer(summary_start=start, summary_offset_start=offset_start, summary_crc=crc).write(f)
+        return data_end + summary + f.end() + MAGIC
+
+    @property
+    def finished(self) -> bool:
+        """True once :meth:`finish` has been called."""
+        return self._finished
+
+    @property
+    def bytes_written(self) -> int:
+        """Bytes handed to the operating system so far."""
+        return self._pos
+
+
+def _as_int(value: Any, where: str) -> int:
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{where}: integer expected, got {value!r}")
+    try:
+        return operator.index(value)
+    except TypeError:
+        pass
+    if isinstance(value, (float, np.floating)):
+        x = float(value)
+        if math.isfinite(x) and x.is_integer():
+            return int(x)
+        raise ValueError(f"{where}: integer expected, got {value!r}")
+    raise TypeError(f"{where}: integer expected, got {value!r}")
+
+
+def _column(column: Any, kind: str, n: int, topic: str, name: str) -> np.ndarray:
+    """Check one column of :meth:`McapWriter.write_many` (no copy when it is already right)."""
+    arr = column if isinstance(column, np.ndarray) else np.asarray(column)
+    if arr.shape != (n,):
+        raise ValueError(f"topic {topic!r}, field {name!r}: expected shape ({n},), got {arr.shape}")
+    k = arr.dtype.kind
+    if kind == "number":
+        if k == "f" or k in "biu":
+            return arr
+        raise TypeError(f"topic {topic!r}, field {name!r}: numeric column expected, got dtype "
+                        f"{arr.dtype}")
+    if kind == "boolean":
+        if k == "b":
+            return arr
+        raise TypeError(f"topic {topic!r}, field {name!r}: boolean column expected, got dtype "
+                        f"{arr.dtype}")
+    if kind == "integer":
+        if k in "iu":
+            return arr
+        if k == "f":
+            if n and not (np.isfinite(arr).all() and (arr == np.round(arr)).all()):
+                raise ValueError(f"topic {topic!r}, field {name!r}: integer values expected")
+            return arr.astype(np.int64)
+        raise TypeError(f"topic {topic!r}, field {name!r}: integer column expected, got dtype "
+                        f"{arr.dtype}")
+    if k == "U" or (k == "O" and all(isinstance(v, str) for v in arr)):
+        return arr
+    raise TypeError(f"topic {topic!r}, field {name!r}: string column expected, got dtype {arr.dtype}")
