@@ -31,6 +31,35 @@ class Unreadable(Exception):
     """A channel or message taxi-sim cannot read as a flat time history."""
 
 
+class _Columns:
+    """Growable output columns of one channel: log times and one array per field."""
+
+    def __init__(self, dtypes: dict, capacity: int):
+        self.n = 0
+        self.capacity = max(int(capacity), 16)
+        self.ns = np.empty(self.capacity, dtype=np.int64)
+        self.cols = {name: np.empty(self.capacity, dtype=dt) for name, dt in dtypes.items()}
+
+    def room(self, k: int) -> int:
+        """Index where ``k`` more rows go (the arrays grow if needed)."""
+        if self.n + k > self.capacity:
+            self.capacity = max(2 * self.capacity, self.n + k)
+            self.ns = _grown(self.ns, self.capacity, self.n)
+            self.cols = {name: _grown(a, self.capacity, self.n) for name, a in self.cols.items()}
+        start = self.n
+        self.n += k
+        return start
+
+    def result(self):
+        return self.ns[:self.n], {name: a[:self.n] for name, a in self.cols.items()}
+
+
+def _grown(a: np.ndarray, capacity: int, n: int) -> np.ndarray:
+    out = np.empty(capacity, dtype=a.dtype)
+    out[:n] = a[:n]
+    return out
+
+
 class ChannelDecoder:
     """Collects and decodes the messages of one channel.
 
@@ -40,15 +69,18 @@ class ChannelDecoder:
     encoding : str
         The channel's message encoding (``"protobuf"`` or ``"json"``).
     schema : tuple of (name, encoding, data) or None
+    capacity : int
+        Expected number of messages (the output arrays grow past it).
     """
 
-    def __init__(self, topic: str, encoding: str, schema):
+    def __init__(self, topic: str, encoding: str, schema, capacity: int = 1024):
         self.topic, self.encoding = topic, encoding
         name, sencoding, data = schema if schema is not None else ("", "", b"")
         self.schema_name, self.schema_encoding = name, sencoding
-        self.pieces: list[tuple[np.ndarray, dict]] = []
         self.json_rows: list = []  # (log_time, dict) for JSON
         self.fields: dict[str, str] = {}  # name -> JSON type
+        self.capacity = capacity
+        self.out = None
         self._fixed = None
         if encoding == "protobuf":
             if sencoding != "protobuf":
@@ -82,18 +114,34 @@ class ChannelDecoder:
             raise Unreadable(f"message encoding {encoding!r}{what} is not read; taxi-sim reads protobuf "
                              "(FileDescriptorSet schemas) and JSON")
 
+    def _columns(self) -> _Columns:
+        if self.out is None:
+            self.out = _Columns({fname: pb.numpy_dtype(ptype) for fname, ptype in self.proto.values()},
+                                self.capacity)
+        return self.out
+
     # ------------------------------------------------------------------ input
-    def add(self, chunk: np.ndarray, offsets: np.ndarray) -> None:
-        """Messages at these offsets of a decompressed chunk (uint8 array)."""
+    def add(self, chunk: np.ndarray, offsets: np.ndarray, lengths: np.ndarray) -> None:
+        """Messages at these offsets of a decompressed chunk (uint8 array), record lengths given."""
         if offsets.size == 0:
             return
-        if self._fixed is not None:
-            piece = self._fixed.decode(chunk, offsets)
-            if piece is not None:
-                self.pieces.append(piece)
-                return
-        lengths = chunk[offsets[:, None] + np.arange(1, 9)].copy().view("<u8").ravel().astype(np.int64)
-        ns = chunk[offsets[:, None] + np.arange(15, 23)].copy().view("<u8").ravel()
+        if self._fixed is not None and (lengths == self._fixed.size - 9).all():
+            size = self._fixed.size
+            breaks = np.flatnonzero(np.diff(offsets) != size) + 1
+            bounds = np.concatenate(([0], breaks, [offsets.size])).tolist()
+            for a, b in zip(bounds[:-1], bounds[1:]):
+                start, count = int(offsets[a]), b - a
+                block = chunk[start:start + count * size]
+                if self._fixed.valid(block.reshape(count, size)):
+                    out = self._columns()
+                    self._fixed.copy(block.view(self._fixed.dtype), out, out.room(count))
+                else:  # the same length, another layout (fields in another order): one by one
+                    self._slow(chunk, offsets[a:b], lengths[a:b])
+            return
+        self._slow(chunk, offsets, lengths)
+
+    def _slow(self, chunk: np.ndarray, offsets: np.ndarray, lengths: np.ndarray) -> None:
+        ns = _u64(chunk, offsets + 15)
         for off, size, t in zip(offsets.tolist(), lengths.tolist(), ns.tolist()):
             self.add_loose(t, chunk[off + _HEADER:off + 9 + size].tobytes())
 
@@ -101,10 +149,7 @@ class ChannelDecoder:
         """One message (its data bytes)."""
         if self.encoding == "json":
             self.json_rows.append((log_time, self._json(data, len(self.json_rows))))
-        else:
-            self.pieces.append(self._proto_one(log_time, data))
-
-    def _proto_one(self, log_time: int, data: bytes):
+            return
         values = {fname: pb.default(ptype) for fname, ptype in self.proto.values()}
         try:
             for number, wire, raw in pb.fields_of(data):
@@ -114,9 +159,11 @@ class ChannelDecoder:
         except (pb.DecodeError, UnicodeDecodeError) as err:
             raise Unreadable(f"a message at log time {log_time} ns does not decode as "
                              f"{self.schema_name}: {err}") from None
-        cols = {fname: np.array([values[fname]], dtype=pb.numpy_dtype(ptype))
-                for fname, ptype in self.proto.values()}
-        return np.array([log_time], dtype=np.uint64), cols
+        out = self._columns()
+        k = out.room(1)
+        out.ns[k] = log_time
+        for fname, value in values.items():
+            out.cols[fname][k] = value
 
     def _json(self, data: bytes, i: int) -> dict:
         try:
@@ -141,13 +188,7 @@ class ChannelDecoder:
         """(log times [ns] int64, field -> array), in the order received."""
         if self.encoding == "json":
             return self._json_result()
-        names = list(self.fields)
-        if not self.pieces:
-            return np.zeros(0, dtype=np.int64), {n: np.zeros(0, dtype=pb.numpy_dtype(p))
-                                                 for n, p in self.proto.values()}
-        ns = np.concatenate([p[0] for p in self.pieces]).astype(np.int64)
-        cols = {n: np.concatenate([p[1][n] for p in self.pieces]) for n in names}
-        return ns, cols
+        return self._columns().result()
 
     def _json_result(self):
         names = list(self.properties) or list(dict.fromkeys(k for _, r in self.json_rows for k in r))
@@ -163,8 +204,23 @@ class ChannelDecoder:
         return {"name": self.schema_name, "encoding": self.encoding, "fields": dict(self.fields)}
 
 
+def _u64(chunk: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """Little-endian uint64 at each offset of a byte array (offsets + 8 within it)."""
+    windows = np.lib.stride_tricks.as_strided(chunk, (max(chunk.size - 7, 0), 8), (1, 1))
+    return windows[offsets].view("<u8").ravel()
+
+
+def u16(chunk: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """Little-endian uint16 at each offset of a byte array."""
+    windows = np.lib.stride_tricks.as_strided(chunk, (max(chunk.size - 1, 0), 2), (1, 1))
+    return windows[offsets].view("<u2").ravel()
+
+
+u64 = _u64
+
+
 class _Fixed:
-    """The fixed layout of a message type and a structured view of its records."""
+    """The fixed layout of a message type as a structured view of whole Message records."""
 
     def __init__(self, lay: pb.Layout, names, ptypes):
         self.size = _HEADER + lay.size
@@ -173,37 +229,30 @@ class _Fixed:
                                "formats": ["<u8"] + [lay.dtypes[n] for n in names],
                                "offsets": [15] + [_HEADER + lay.offsets[n] for n in names],
                                "itemsize": self.size})
-        template = np.frombuffer(lay.template, dtype=np.uint8)
-        values = np.zeros(lay.size, dtype=bool)
+        # the bytes every record has: opcode, record length, and the keys of the fields
+        const = np.zeros(self.size, dtype=bool)
+        const[:9] = True
+        const[_HEADER:] = True
         for n in names:
-            o = lay.offsets[n]
-            values[o:o + np.dtype(lay.dtypes[n]).itemsize] = True
-        self.key_pos = _HEADER + np.flatnonzero(~values)
-        self.key_bytes = template[~values]
-        self.bool_pos = [_HEADER + lay.offsets[n] for n, p in zip(names, ptypes) if p == pb.TYPE_BOOL]
+            o = _HEADER + lay.offsets[n]
+            const[o:o + np.dtype(lay.dtypes[n]).itemsize] = False
+        record = bytes([5]) + (self.size - 9).to_bytes(8, "little") + bytes(_HEADER - 9) + lay.template
+        self.const_pos = np.flatnonzero(const)
+        self.const_bytes = np.frombuffer(record, dtype=np.uint8)[self.const_pos]
+        self.bool_pos = np.array([_HEADER + lay.offsets[n] for n, p in zip(names, ptypes)
+                                  if p == pb.TYPE_BOOL], dtype=np.intp)
 
-    def decode(self, chunk: np.ndarray, offsets: np.ndarray):
-        """(ns, columns) of records at these offsets, or None if they are not all in the layout."""
-        size = self.size
-        if offsets.max() + size > chunk.size:
-            return None
-        lengths = chunk[offsets[:, None] + np.arange(1, 9)].copy().view("<u8").ravel()
-        if not (lengths == size - 9).all():
-            return None
-        breaks = np.flatnonzero(np.diff(offsets) != size) + 1
-        runs = np.split(offsets, breaks) if breaks.size else [offsets]
-        rows = [chunk[r[0]:r[0] + size * r.size].reshape(r.size, size) for r in runs]
-        rows = rows[0] if len(rows) == 1 else np.concatenate(rows)
-        if not (rows[:, self.key_pos] == self.key_bytes).all():
-            return None
-        if self.bool_pos and not (rows[:, self.bool_pos] <= 1).all():
-            return None
-        rec = np.ascontiguousarray(rows).view(self.dtype).ravel()
-        cols = {}
-        for i, (n, p) in enumerate(zip(self.names, self.ptypes)):
-            col = rec[f"v{i}"]
-            cols[n] = col.astype(bool) if p == pb.TYPE_BOOL else col.astype(col.dtype.newbyteorder("="))
-        return rec["h_log"].copy(), cols
+    def valid(self, rows: np.ndarray) -> bool:
+        """Every record (a row of bytes) a Message with the layout's keys in place and bools 0 or 1."""
+        if not (rows[:, self.const_pos] == self.const_bytes).all():
+            return False
+        return not self.bool_pos.size or bool((rows[:, self.bool_pos] <= 1).all())
+
+    def copy(self, rec: np.ndarray, out: _Columns, k: int) -> None:
+        n = rec.size
+        out.ns[k:k + n] = rec["h_log"]
+        for i, name in enumerate(self.names):
+            out.cols[name][k:k + n] = rec[f"v{i}"]
 
 
 def merge(results: list) -> tuple[np.ndarray, dict]:

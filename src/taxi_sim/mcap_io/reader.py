@@ -19,8 +19,11 @@ naming the file, the topic and what is wrong.
 
 from __future__ import annotations
 
+import contextlib
 import json
+import mmap
 import os
+import stat
 import struct
 import zlib
 from dataclasses import dataclass, field
@@ -28,18 +31,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..fileio import read_bytes
 from ..history import TimeHistory
 from . import decode
 from .writer import MAGIC, RUN_STATUS
 
 __all__ = ["McapRun", "read_mcap"]
 
-#: Largest MCAP file read into memory [bytes].
-MAX_MCAP_BYTES = 8 << 30
-
 _OP_HEADER, _OP_FOOTER, _OP_SCHEMA, _OP_CHANNEL, _OP_MESSAGE, _OP_CHUNK = 1, 2, 3, 4, 5, 6
-_OP_MESSAGE_INDEX, _OP_ATTACHMENT, _OP_METADATA, _OP_DATA_END = 7, 9, 12, 15
+_OP_MESSAGE_INDEX, _OP_ATTACHMENT, _OP_STATISTICS, _OP_METADATA, _OP_DATA_END = 7, 9, 11, 12, 15
 
 
 @dataclass
@@ -106,11 +105,51 @@ def read_mcap(path: str | os.PathLike) -> McapRun:
         is not a flat time history in protobuf or JSON (with the topic and why).
     """
     path = os.fspath(path)
-    data = read_bytes(path, "MCAP file", MAX_MCAP_BYTES)
-    if not data.startswith(MAGIC):
-        what = "an empty file" if not data else f"{len(data)} bytes that do not start with the MCAP magic"
-        raise InputError(f"not an MCAP file ({what}); expected a file written by taxi-sim run", file=path)
-    return _Reader(path, data).read()
+    with _mapped(path) as data:
+        if data[:len(MAGIC)] != MAGIC:
+            what = ("an empty file" if not len(data) else
+                    f"{len(data)} bytes that do not start with the MCAP magic")
+            raise InputError(f"not an MCAP file ({what}); expected a file written by taxi-sim run", file=path)
+        reader = _Reader(path, data)
+        try:
+            return reader.read()
+        finally:
+            reader.view.release()
+
+
+@contextlib.contextmanager
+def _mapped(path: str):
+    """The bytes of a regular file, memory-mapped (read as they are used, never copied whole)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+    except FileNotFoundError:
+        raise InputError("no such file", file=path) from None
+    except IsADirectoryError:
+        raise InputError("is a folder, not an MCAP file", file=path) from None
+    except OSError as err:
+        raise InputError(f"cannot open the MCAP file: {err.strerror or err}", file=path) from None
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise InputError("is a folder, not an MCAP file", file=path)
+        if not stat.S_ISREG(st.st_mode):
+            raise InputError("is not a regular file (a pipe, device or socket); expected an MCAP file", file=path)
+        if st.st_size == 0:
+            yield b""
+            return
+        try:
+            mapped = mmap.mmap(fd, 0, access=mmap.ACCESS_READ)
+        except (OSError, ValueError) as err:
+            raise InputError(f"cannot read the MCAP file: {err}", file=path) from None
+        try:
+            yield mapped
+        finally:
+            try:
+                mapped.close()
+            except BufferError:  # arrays still look at it; the mapping goes when they do
+                pass
+    finally:
+        os.close(fd)
 
 
 class _Reader:
@@ -127,6 +166,7 @@ class _Reader:
         self.header = ("", "")
         self.chunk_count = 0
         self.pending = None  # (chunk bytes, {channel: index bytes}) awaiting its message indexes
+        self.counts = _message_counts(data)
 
     # ------------------------------------------------------------------ top level
     def read(self) -> McapRun:
@@ -202,7 +242,8 @@ class _Reader:
             if cid not in self.decoders:
                 schema = self.schemas.get(sid) if sid else None
                 try:
-                    self.decoders[cid] = decode.ChannelDecoder(topic, encoding, schema)
+                    self.decoders[cid] = decode.ChannelDecoder(topic, encoding, schema,
+                                                               self.counts.get(cid, 1024))
                 except decode.Unreadable as err:
                     raise InputError(f"topic {topic!r}: {err}", file=self.path) from None
         elif op == _OP_METADATA:
@@ -266,15 +307,15 @@ class _Reader:
         found = self._indexed(chunk, indexes)
         if found is None:
             found = self._walk(records)
-        for cid, offsets in found.items():
+        for cid, (offsets, lengths) in found.items():
             dec = self._decoder(cid)
             try:
-                dec.add(chunk, offsets)
+                dec.add(chunk, offsets, lengths)
             except decode.Unreadable as err:
                 raise InputError(f"topic {dec.topic!r}: {err}", file=self.path) from None
 
     def _indexed(self, chunk: np.ndarray, indexes: dict):
-        """Channel -> message offsets from the message indexes, or None if they do not cover the chunk."""
+        """Channel -> (offsets, record lengths) from the message indexes; None if they do not cover the chunk."""
         if not indexes:
             return None
         found, covered = {}, 0
@@ -286,18 +327,19 @@ class _Reader:
                 continue
             if offsets.min() < 0 or offsets.max() + 31 > chunk.size:
                 return None
-            if not (chunk[offsets] == _OP_MESSAGE).all():
+            if not ((chunk[offsets] == _OP_MESSAGE).all() and (decode.u16(chunk, offsets + 9) == cid).all()):
                 return None
-            cids = chunk[offsets + 9].astype(np.uint16) | (chunk[offsets + 10].astype(np.uint16) << 8)
-            if not (cids == cid).all():
+            lengths = decode.u64(chunk, offsets + 1)
+            if lengths.max() > chunk.size:
                 return None
-            covered += int(_u64_at(chunk, offsets + 1).sum()) + 9 * offsets.size
-            found[cid] = offsets
+            lengths = lengths.astype(np.int64)
+            covered += int(lengths.sum()) + 9 * offsets.size
+            found[cid] = (offsets, lengths)
         return found if covered == chunk.size else None
 
     def _walk(self, records: bytes) -> dict:
-        """Channel -> message offsets, by reading each record of the chunk (other records handled)."""
-        found: dict[int, list] = {}
+        """Channel -> (offsets, lengths) of its messages, reading each record (other records handled)."""
+        found: dict[int, tuple[list, list]] = {}
         pos, n, view = 0, len(records), memoryview(records)
         while pos < n:
             if pos + 9 > n:
@@ -310,13 +352,16 @@ class _Reader:
             if op == _OP_MESSAGE:
                 if length < 22:
                     raise ValueError("a message record shorter than its header")
-                found.setdefault(int.from_bytes(records[pos + 9:pos + 11], "little"), []).append(pos)
+                o, ln = found.setdefault(int.from_bytes(records[pos + 9:pos + 11], "little"), ([], []))
+                o.append(pos)
+                ln.append(length)
             else:
                 self._other(op, view[pos + 9:end])
             pos = end
         for cid in found:
             self._decoder(cid)
-        return {cid: np.array(o, dtype=np.int64) for cid, o in found.items()}
+        return {cid: (np.array(o, dtype=np.int64), np.array(ln, dtype=np.int64))
+                for cid, (o, ln) in found.items()}
 
     # ------------------------------------------------------------------ result
     def _result(self, complete: bool, pos: int, stop: str | None) -> McapRun:
@@ -358,9 +403,27 @@ class _Reader:
                        profile=profile, chunk_count=self.chunk_count)
 
 
-def _u64_at(chunk: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    """Little-endian uint64 at each offset of a byte array."""
-    return chunk[offsets[:, None] + np.arange(8)].copy().view("<u8").ravel()
+def _message_counts(data) -> dict:
+    """Channel -> message count from the Statistics record of a finished file's summary (else empty)."""
+    n = len(data)
+    footer = n - len(MAGIC) - 29
+    try:
+        if footer < len(MAGIC) or data[n - len(MAGIC):] != MAGIC or data[footer] != _OP_FOOTER:
+            return {}
+        start, end = struct.unpack_from("<Q", data, footer + 9)[0], footer
+        pos = start
+        while len(MAGIC) <= pos < end:
+            op = data[pos]
+            length = int.from_bytes(data[pos + 1:pos + 9], "little")
+            if op == _OP_STATISTICS:
+                p = pos + 9 + 8 + 2 + 4 * 4 + 16
+                size = struct.unpack_from("<I", data, p)[0]
+                pairs = [struct.unpack_from("<HQ", data, q) for q in range(p + 4, p + 4 + size, 10)]
+                return {cid: min(count, n) for cid, count in pairs}
+            pos += 9 + length
+    except (struct.error, IndexError):
+        pass
+    return {}
 
 
 def _string(body, pos: int) -> tuple[str, int]:

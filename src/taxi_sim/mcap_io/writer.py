@@ -29,25 +29,22 @@ recovers; only the chunk in progress is lost. Nothing is fsync'ed.
 
 from __future__ import annotations
 
-import json
-import math
-import operator
 import os
 import re
 import struct
-import zlib
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from mcap.data_stream import RecordBuilder
 from mcap.opcode import Opcode
-from mcap.records import (Attachment, AttachmentIndex, Channel, ChunkIndex, DataEnd, Footer, Header,
-                          Metadata, MetadataIndex, Schema, Statistics, SummaryOffset)
+from mcap.records import Attachment, AttachmentIndex, Channel, ChunkIndex, Header, Metadata, MetadataIndex, Schema
 
 from .. import __version__
 from . import protobuf as pb
+from .chunks import MAGIC, ChunkBuilder, summary
+from .columns import as_int, as_text, column, schema_names, time_ns
 
 __all__ = ["FIELD_TYPES", "MAGIC", "RUN_STATUS", "McapWriter", "as_text"]
 
@@ -55,72 +52,15 @@ __all__ = ["FIELD_TYPES", "MAGIC", "RUN_STATUS", "McapWriter", "as_text"]
 FIELD_TYPES = ("number", "integer", "boolean", "string")
 #: Name of the metadata record written by :meth:`McapWriter.finish`.
 RUN_STATUS = "run_status"
-#: Package of every message type.
-SCHEMA_PACKAGE = "taxi_sim"
-#: MCAP magic bytes (start and end of a file).
-MAGIC = b"\x89MCAP0\r\n"
 #: Message encoding and schema encoding of every channel.
 ENCODING = "protobuf"
-#: zstd level of the chunks (1: fastest; 3 gives 2 % smaller files for 40 % more time).
-ZSTD_LEVEL = 1
+#: zstd level of the chunks (measured on 4-MiB chunks of a 1-kHz run: 1 -> ratio 3.38, 2 -> 3.54 for 20 % more time).
+ZSTD_LEVEL = 2
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_SEGMENT_CLEAN = re.compile(r"[^0-9A-Za-z]+")
 _HEADER = 31  # Message record: opcode 1, length 8, channel 2, sequence 4, log time 8, publish time 8
 _RECORD_DTYPE = [("h_op", "u1"), ("h_len", "<u8"), ("h_ch", "<u2"), ("h_seq", "<u4"),
                  ("h_log", "<u8"), ("h_pub", "<u8")]
-
-
-def time_ns(time_s: Any) -> int:
-    """Simulated time in seconds -> integer nanoseconds (``round(t * 1e9)``)."""
-    t = float(time_s)
-    if not math.isfinite(t) or t < 0.0:
-        raise ValueError(f"time must be finite and non-negative, got {time_s!r}")
-    return round(t * 1e9)
-
-
-def _plain(value: Any) -> Any:
-    """Plain JSON-encodable Python: numpy -> Python, NaN -> None, paths -> str."""
-    if isinstance(value, np.ndarray):
-        value = value.tolist()
-    elif isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, (str, int, bool)) or value is None:
-        return value
-    if isinstance(value, Mapping):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple, set, frozenset)):
-        return [_plain(v) for v in value]
-    if isinstance(value, os.PathLike):
-        return os.fspath(value)
-    return str(value)
-
-
-def as_text(value: Any) -> str:
-    """A metadata value as a string: strings unchanged, anything else as compact JSON."""
-    if isinstance(value, str):
-        return value
-    return json.dumps(_plain(value), separators=(",", ":"), allow_nan=False)
-
-
-def _camel(segment: str) -> str:
-    words = [w for w in _SEGMENT_CLEAN.split(segment) if w]
-    name = "".join(w[:1].upper() + w[1:] for w in words) or "Topic"
-    return name if name[0].isalpha() else "T" + name
-
-
-def schema_names(topic: str) -> tuple[str, str]:
-    """Message type names of a topic: from its first path segment, and from its full path.
-
-    ``/strut/nose`` -> ``("taxi_sim.Strut", "taxi_sim.StrutNose")``.
-    """
-    segments = [s for s in topic.split("/") if s]
-    if not segments or not any(_SEGMENT_CLEAN.sub("", s) for s in segments):
-        raise ValueError(f"topic {topic!r} has no name")
-    return (f"{SCHEMA_PACKAGE}.{_camel(segments[0])}",
-            f"{SCHEMA_PACKAGE}." + "".join(_camel(s) for s in segments))
 
 
 @dataclass
@@ -135,17 +75,6 @@ class _Topic:
     template: np.ndarray | None = None  # one record with the constant bytes in place
     dtype: np.dtype | None = None       # structured view of one record
     sequence: int = 0
-
-
-@dataclass
-class _Chunk:
-    """The chunk being built: its bytes so far and, per channel, where its messages are."""
-
-    used: int = 0
-    start: int = 0
-    end: int = 0
-    count: int = 0
-    index: dict = field(default_factory=dict)  # channel id -> list of (ns array, offsets array)
 
 
 class McapWriter:
@@ -178,10 +107,8 @@ class McapWriter:
         Status recorded by :meth:`finish`, None while the file is open.
     """
 
-    def __init__(self, path: str | os.PathLike, *, chunk_size: int = 1 << 20, profile: str = "",
+    def __init__(self, path: str | os.PathLike, *, chunk_size: int = 4 << 20, profile: str = "",
                  atomic: bool = True, zstd_level: int = ZSTD_LEVEL):
-        import zstandard
-
         if int(chunk_size) <= 0:
             raise ValueError(f"chunk_size must be positive, got {chunk_size!r}")
         self.path = os.fspath(path)
@@ -190,7 +117,6 @@ class McapWriter:
         self.chunk_size = int(chunk_size)
         self.message_count = 0
         self.status: str | None = None
-        self._zstd = zstandard.ZstdCompressor(level=int(zstd_level))
         self._topics: dict[str, _Topic] = {}
         self._schemas: dict[str, tuple[int, bytes]] = {}
         self._schema_records: list[Schema] = []
@@ -200,8 +126,7 @@ class McapWriter:
         self._metadata_indexes: list[MetadataIndex] = []
         self._channel_counts: dict[int, int] = {}
         self._time_range: list[int] | None = None
-        self._buf = np.empty(self.chunk_size + 4096, dtype=np.uint8)
-        self._chunk = _Chunk()
+        self._chunks = ChunkBuilder(self.chunk_size + 4096, zstd_level)
         self._ns_cache: tuple = (None, None)
         self._finished = False
         self._pos = 0
@@ -380,7 +305,7 @@ class McapWriter:
                     raise TypeError(f"{where}: number expected, got {value!r}")
                 columns[name] = np.array([float(value)])
             elif kind == "integer":
-                columns[name] = np.array([_as_int(value, where)], dtype=np.int64)
+                columns[name] = np.array([as_int(value, where)], dtype=np.int64)
             elif kind == "boolean":
                 if not isinstance(value, (bool, np.bool_)):
                     raise TypeError(f"{where}: boolean expected, got {value!r}")
@@ -417,19 +342,19 @@ class McapWriter:
         if columns.keys() != spec.name_set:
             self._check_names(spec, topic, columns.keys())
         n = ns.size
-        arrays = [_column(columns[name], kind, n, topic, name)
+        arrays = [column(columns[name], kind, n, topic, name)
                   for name, kind in zip(spec.names, spec.types)]
         start = 0
+        chunks = self._chunks
         while start < n:
-            chunk = self._chunk
             if spec.size:  # rows that fit before the chunk grows past chunk_size (then it closes)
-                stop = min(n, start + (self.chunk_size - chunk.used) // spec.size + 1)
-                self._pack(spec, ns, arrays, start, stop)
+                stop = min(n, start + (self.chunk_size - chunks.used) // spec.size + 1)
+                chunks.pack(spec, ns, arrays, start, stop)
             else:
                 stop = start + 1
-                self._pack_one(spec, ns, arrays, start)
+                chunks.pack_one(spec, ns, arrays, start)
             start = stop
-            if self._chunk.used > self.chunk_size:
+            if chunks.used > self.chunk_size:
                 self._close_chunk()
         spec.sequence += n
         self.message_count += n
@@ -452,100 +377,15 @@ class McapWriter:
         self._ns_cache = (times, ns) if isinstance(times, np.ndarray) else (None, None)
         return ns
 
-    def _room(self, nbytes: int) -> int:
-        """Offset where ``nbytes`` more bytes of the chunk go (the buffer grows if needed)."""
-        chunk = self._chunk
-        need = chunk.used + nbytes
-        if need > self._buf.size:
-            grown = np.empty(max(need, 2 * self._buf.size), dtype=np.uint8)
-            grown[:chunk.used] = self._buf[:chunk.used]
-            self._buf = grown
-        return chunk.used
-
-    def _pack(self, spec: _Topic, ns, arrays, start: int, stop: int) -> None:
-        """Rows [start, stop) of a fixed-layout topic -> Message records in the chunk."""
-        k = stop - start
-        size = spec.size
-        pos = self._room(k * size)
-        block = self._buf[pos:pos + k * size]
-        block.reshape(k, size)[:] = spec.template
-        rec = block.view(spec.dtype)
-        seq0 = spec.sequence + start
-        rec["h_seq"] = np.arange(seq0, seq0 + k, dtype=np.uint64).astype(np.uint32)
-        t = ns[start:stop]
-        rec["h_log"] = t
-        rec["h_pub"] = t
-        for i, a in enumerate(arrays):
-            rec[f"v{i}"] = a[start:stop]
-        self._note(spec.channel_id, t, pos + size * np.arange(k, dtype=np.uint64), pos + k * size)
-
-    def _pack_one(self, spec: _Topic, ns, arrays, row: int) -> None:
-        """One message of a topic without a fixed layout (it has a string field)."""
-        body = bytearray()
-        for number, (kind, a) in enumerate(zip(spec.types, arrays), start=1):
-            value = a[row]
-            if kind == "number":
-                body += pb.key(number, 1) + struct.pack("<d", float(value))
-            elif kind == "integer":
-                body += pb.key(number, 1) + struct.pack("<q", int(value))
-            elif kind == "boolean":
-                body += pb.key(number, 0) + (b"\x01" if value else b"\x00")
-            else:
-                text = str(value).encode("utf-8")
-                body += pb.key(number, 2) + pb.varint(len(text)) + text
-        t = int(ns[row])
-        rec = struct.pack("<BQHIQQ", Opcode.MESSAGE, 22 + len(body), spec.channel_id,
-                          (spec.sequence + row) % (1 << 32), t, t) + bytes(body)
-        pos = self._room(len(rec))
-        self._buf[pos:pos + len(rec)] = np.frombuffer(rec, dtype=np.uint8)
-        self._note(spec.channel_id, ns[row:row + 1], np.array([pos], dtype=np.uint64), pos + len(rec))
-
-    def _note(self, channel_id: int, t: np.ndarray, offsets: np.ndarray, used: int) -> None:
-        chunk = self._chunk
-        lo, hi = int(t.min()), int(t.max())
-        if chunk.count == 0:
-            chunk.start, chunk.end = lo, hi
-        else:
-            chunk.start, chunk.end = min(chunk.start, lo), max(chunk.end, hi)
-        chunk.count += len(t)
-        chunk.used = used
-        chunk.index.setdefault(channel_id, []).append((t, offsets))
-
     def _close_chunk(self) -> None:
-        """Compress the chunk in progress, write it and its message indexes, flush."""
-        chunk = self._chunk
-        if chunk.count == 0:
-            return
-        data = self._buf[:chunk.used]
-        compressed = self._zstd.compress(data)
-        head = struct.pack("<QQQI", chunk.start, chunk.end, chunk.used, zlib.crc32(data))
-        head += struct.pack("<I", 4) + b"zstd" + struct.pack("<Q", len(compressed))
-        chunk_start = self._pos
-        record = struct.pack("<BQ", Opcode.CHUNK, len(head) + len(compressed)) + head
-        index_start = chunk_start + len(record) + len(compressed)
-        parts, offsets, pos = [], {}, index_start
-        for cid, entries in chunk.index.items():
-            pairs = np.empty((sum(len(t) for t, _ in entries), 2), dtype="<u8")
-            i = 0
-            for t, o in entries:
-                pairs[i:i + len(t), 0] = t
-                pairs[i:i + len(t), 1] = o
-                i += len(t)
-            body = pairs.tobytes()
-            rec = struct.pack("<BQHI", Opcode.MESSAGE_INDEX, 6 + len(body), cid, len(body)) + body
-            offsets[cid] = pos
-            pos += len(rec)
-            parts.append(rec)
-        self._file.write(record)
-        self._file.write(compressed)
-        self._pos += len(record) + len(compressed)
-        self._write(b"".join(parts))
-        self._chunk_indexes.append(ChunkIndex(
-            message_start_time=chunk.start, message_end_time=chunk.end,
-            chunk_start_offset=chunk_start, chunk_length=len(record) + len(compressed),
-            message_index_offsets=offsets, message_index_length=pos - index_start,
-            compression="zstd", compressed_size=len(compressed), uncompressed_size=chunk.used))
-        self._chunk = _Chunk()
+        """Write the chunk in progress and its message indexes, and flush."""
+        closed = self._chunks.close(self._pos)
+        if closed is not None:
+            chunk, indexes, entry = closed
+            self._file.write(chunk)
+            self._pos += len(chunk)
+            self._write(indexes)
+            self._chunk_indexes.append(entry)
 
     # ------------------------------------------------------------------ records
     def add_metadata(self, name: str, data: Mapping[str, Any]) -> None:
@@ -621,48 +461,12 @@ class McapWriter:
         try:
             self._close_chunk()  # every message precedes the record
             self._metadata(RUN_STATUS, record)
-            self._write(self._summary())
+            self._write(summary(self, self._pos))
         finally:
             self._file.close()
         self.status = str(status)
         if self.atomic:
             os.replace(self.write_path, self.path)
-
-    def _summary(self) -> bytes:
-        """Data End, the summary section, the footer and the closing magic."""
-        b = RecordBuilder()
-        DataEnd(data_section_crc=0).write(b)
-        data_end = b.end()
-        start = self._pos + len(data_end)
-        tr = self._time_range or [0, 0]
-        groups = [
-            (Opcode.SCHEMA, self._schema_records), (Opcode.CHANNEL, self._channels),
-            (Opcode.STATISTICS, [Statistics(
-                message_count=self.message_count, schema_count=len(self._schema_records),
-                channel_count=len(self._channels), attachment_count=len(self._attachment_indexes),
-                metadata_count=len(self._metadata_indexes), chunk_count=len(self._chunk_indexes),
-                message_start_time=tr[0], message_end_time=tr[1],
-                channel_message_counts=dict(self._channel_counts))]),
-            (Opcode.CHUNK_INDEX, self._chunk_indexes),
-            (Opcode.ATTACHMENT_INDEX, self._attachment_indexes),
-            (Opcode.METADATA_INDEX, self._metadata_indexes)]
-        s = RecordBuilder()
-        offsets = []
-        for opcode, records in groups:
-            g0 = s.count
-            for r in records:
-                r.write(s)
-            offsets.append(SummaryOffset(group_opcode=opcode, group_start=start + g0,
-                                         group_length=s.count - g0))
-        offset_start = start + s.count
-        for o in offsets:
-            o.write(s)
-        summary = s.end()
-        crc = zlib.crc32(summary)
-        crc = zlib.crc32(struct.pack("<BQQQ", Opcode.FOOTER, 20, start, offset_start), crc)
-        f = RecordBuilder()
-        Footer(summary_start=start, summary_offset_start=offset_start, summary_crc=crc).write(f)
-        return data_end + summary + f.end() + MAGIC
 
     @property
     def finished(self) -> bool:
@@ -673,48 +477,3 @@ class McapWriter:
     def bytes_written(self) -> int:
         """Bytes handed to the operating system so far."""
         return self._pos
-
-
-def _as_int(value: Any, where: str) -> int:
-    if isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{where}: integer expected, got {value!r}")
-    try:
-        return operator.index(value)
-    except TypeError:
-        pass
-    if isinstance(value, (float, np.floating)):
-        x = float(value)
-        if math.isfinite(x) and x.is_integer():
-            return int(x)
-        raise ValueError(f"{where}: integer expected, got {value!r}")
-    raise TypeError(f"{where}: integer expected, got {value!r}")
-
-
-def _column(column: Any, kind: str, n: int, topic: str, name: str) -> np.ndarray:
-    """Check one column of :meth:`McapWriter.write_many` (no copy when it is already right)."""
-    arr = column if isinstance(column, np.ndarray) else np.asarray(column)
-    if arr.shape != (n,):
-        raise ValueError(f"topic {topic!r}, field {name!r}: expected shape ({n},), got {arr.shape}")
-    k = arr.dtype.kind
-    if kind == "number":
-        if k == "f" or k in "biu":
-            return arr
-        raise TypeError(f"topic {topic!r}, field {name!r}: numeric column expected, got dtype "
-                        f"{arr.dtype}")
-    if kind == "boolean":
-        if k == "b":
-            return arr
-        raise TypeError(f"topic {topic!r}, field {name!r}: boolean column expected, got dtype "
-                        f"{arr.dtype}")
-    if kind == "integer":
-        if k in "iu":
-            return arr
-        if k == "f":
-            if n and not (np.isfinite(arr).all() and (arr == np.round(arr)).all()):
-                raise ValueError(f"topic {topic!r}, field {name!r}: integer values expected")
-            return arr.astype(np.int64)
-        raise TypeError(f"topic {topic!r}, field {name!r}: integer column expected, got dtype "
-                        f"{arr.dtype}")
-    if k == "U" or (k == "O" and all(isinstance(v, str) for v in arr)):
-        return arr
-    raise TypeError(f"topic {topic!r}, field {name!r}: string column expected, got dtype {arr.dtype}")
