@@ -5,7 +5,10 @@ Run from the repository root:
     MPLBACKEND=Agg python docs/figures/make_runway_figures.py
 
 Writes docs/figures/runway-features.png, runway-iso8608-psd.png, runway-tracks.png,
-profile-measured-3track.png and (running the bump scenario) along-runway-bump.png, and rewrites
+profile-measured-3track.png, along-runway-bump.png and along-runway-takeoff.png (running the
+bump scenario and the takeoff roll over the three-track runway), sweep-station-speed-map.png (a
+speed sweep over the three-track runway, each case's envelope from ``RunResult.envelope`` written
+as the sweep's case records, drawn by ``plot-sweep --map``'s function), and rewrites
 the key tables between the ``<!-- schema:NAME -->`` markers of docs/runway-format.md from the
 runway schemas, so neither can drift from the code.
 """
@@ -121,6 +124,64 @@ def command_figures():
         run_cli("plot", run, "--along-runway", "-o", "docs/figures/along-runway-bump.png")
 
 
+KNOT = 0.514444444444
+
+
+def _scenario(folder: Path, name: str, runway: str, speed_kn: float, start_x: float, duration: float) -> Path:
+    path = folder / f"{name}.yaml"
+    path.write_text(f"name: {name}\naircraft: {(ROOT / 'aircraft' / 'transport-400k.yaml').as_posix()}\n"
+                    f"runway: {(ROOT / 'runways' / runway).as_posix()}\nspeed: {speed_kn} kn\n"
+                    f"start_x: {start_x} m\nduration: {duration} s\noutput: {{rate: 200 Hz}}\n", encoding="utf-8")
+    return path
+
+
+def takeoff_figure():
+    """The shipped takeoff roll, along the runway (through the API when the scenario's motion: key is not
+    read yet by this version's loader)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        run = Path(tmp) / "takeoff.mcap"
+        done = subprocess.run([sys.executable, "-m", "taxi_sim.cli", "run", "scenarios/takeoff-roll-measured-3track.yaml",
+                               "--quiet", "-o", str(run)], cwd=ROOT).returncode == 0
+        if not done:
+            from taxi_sim import load_scenario
+            from taxi_sim.motion import Accelerating
+            from taxi_sim.simulation import build_model, simulate
+            from taxi_sim.sinks import McapSink
+
+            sc = load_scenario(_scenario(Path(tmp), "takeoff-roll-measured-3track", "measured-3track.yaml", 20.0,
+                                         40.0, 34.0))
+            motion = Accelerating(sc.start_x, 20 * KNOT, 2.0, 150 * KNOT, stop_at_end=True)
+            simulate(sc, model=build_model(sc, motion=motion), sinks=[McapSink(run)])
+        run_cli("plot", run, "--along-runway", "-o", "docs/figures/along-runway-takeoff.png")
+
+
+def sweep_map_figure():
+    import json
+
+    from taxi_sim import load_scenario, simulate
+    from taxi_sim.plots.sweepmap import station_speed_map
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        cases = Path(tmp) / "cases"
+        cases.mkdir()
+        for k, kn in enumerate(range(40, 150, 10)):
+            v = kn * KNOT
+            sc = load_scenario(_scenario(Path(tmp), f"v{kn}", "measured-3track.yaml", kn, 1000.0, 300.0 / v))
+            r = simulate(sc, keep=False)
+            env = {}
+            for station in ("pilot", "cg"):
+                edges, peak = r.envelope(station, 5.0)
+                env[station] = {"x_m": edges.tolist(), "peak_g": peak.tolist()}
+            cid = f"v{kn:03d}"
+            (cases / f"{cid}.json").write_text(json.dumps({"envelope": env}))
+            rows.append({"case_id": cid, "status": r.status, "speed_mps": v, "runway": "measured-3track",
+                         "tire_model": "pneumatic"})
+        station_speed_map(rows, cases, FIG / "sweep-station-speed-map.png",
+                          title="measured-3track, 40-140 kn (nose gear from 1,000 to 1,300 m): peak acceleration "
+                                "by station and speed")
+
+
 def schema_tables():
     text = DOC.read_text(encoding="utf-8")
     tables = {"runway": RUNWAY_SCHEMA, "runway-profile": PROFILE_SCHEMA, "runway-track": TRACK_SCHEMA,
@@ -138,6 +199,8 @@ if __name__ == "__main__":
     psd_figure()
     tracks_figure()
     command_figures()
+    takeoff_figure()
+    sweep_map_figure()
     schema_tables()
-    print("wrote docs/figures/runway-*.png, profile-measured-3track.png, along-runway-bump.png; tables of "
-          "docs/runway-format.md")
+    print("wrote docs/figures/runway-*.png, profile-measured-3track.png, along-runway-*.png, "
+          "sweep-station-speed-map.png; tables of docs/runway-format.md")
