@@ -133,6 +133,12 @@ def last_time(run):
 
 
 def speed_text(run) -> str:
+    """'60 kn', or '20-150 kn' for a run whose speed varies (``/airframe.speed_mps``)."""
+    s = series(run, "/airframe", "speed_mps")
+    if s is not None:
+        lo, hi = float(np.nanmin(s[1])), float(np.nanmax(s[1]))
+        if hi - lo > 0.01 * max(hi, 1e-9):
+            return f"{lo / KNOT:.0f}-{hi / KNOT:.0f} kn"
     v = meta(run, "scenario", "speed_mps")
     return f"{v / KNOT:.0f} kn" if isinstance(v, (int, float)) else ""
 
