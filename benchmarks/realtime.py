@@ -26,7 +26,7 @@ import time
 from _common import ROOT
 
 from taxi_sim import load_scenario, simulate
-from taxi_sim.benchmark import BENCHMARK_SCENARIOS
+from taxi_sim.paper_benchmark import BENCHMARK_SCENARIOS
 from taxi_sim.simulation import build_model
 
 

@@ -38,8 +38,8 @@ MIN_RTOL = 100 * float(np.finfo(float).eps)
 MAX_RTOL = 0.1
 
 _TOP = ("name", "description", "aircraft", "runway", "speed", "start_x", "duration", "tire_model", "output",
-        "solver")
-_REQUIRED = ("aircraft", "runway", "speed", "start_x", "duration")
+        "solver", "motion", "criterion")
+_REQUIRED = ("aircraft", "runway", "start_x", "duration")  # and speed or motion (taxi_sim.motion)
 
 #: Scenario attribute -> key path in a scenario file (for messages).
 FIELD_KEYS = {"speed": "speed", "start_x": "start_x", "duration": "duration", "tire_model": "tire_model",
@@ -85,6 +85,8 @@ class Scenario:
     rtol: float = DEFAULT_RTOL
     atol: float = DEFAULT_ATOL
     max_step: float | None = None
+    motion: object = None           # taxi_sim.motion.Motion; None: constant ``speed``
+    criterion: float | None = None  # ride-quality criterion [g] (taxi_sim.peaks), None: 0.4 g
     name: str = ""
     description: str = ""
     path: str = ""
@@ -222,8 +224,9 @@ def load_scenario(path) -> Scenario:
         if p.is_dir():
             raise sec.error(key, f"{str(p)!r} is a folder; expected a path to the {key} file (YAML), relative "
                                  "to the scenario file's folder")
-    speed = sec.quantity("speed", "speed", positive=True)
     start_x = sec.quantity("start_x", "length")
+    motion, criterion = _motion_and_criterion(sec, start_x)
+    speed = float(motion.speed(0.0)) if motion is not None else sec.quantity("speed", "speed", positive=True)
     duration = sec.quantity("duration", "time", positive=True)
     tire_model = sec.string("tire_model", "pneumatic")
     if tire_model not in TIRE_MODELS:
@@ -273,9 +276,31 @@ def load_scenario(path) -> Scenario:
                   duration=duration, tire_model=tire_model, output_path=out_path, output_rate=rate, rtol=rtol,
                   atol=atol, max_step=max_step, name=sec.string("name", Path(path).stem),
                   description=sec.string("description", ""), path=str(path),
-                  source=Path(path).read_text(encoding="utf-8"), lines=lines)
+                  source=Path(path).read_text(encoding="utf-8"), lines=lines, motion=motion, criterion=criterion)
     _check_values(SimpleNamespace(**values), fail)
     return Scenario(**values)
+
+
+def _motion_and_criterion(sec, start_x):
+    """The ``motion`` and ``criterion`` keys, read by taxi_sim.motion and taxi_sim.peaks."""
+    from .motion import motion_from_section
+    from .peaks import parse_criterion
+
+    motion = criterion = None
+    if "motion" in sec:
+        if "speed" in sec:
+            raise sec.error("speed", "give either speed (constant) or motion (a speed profile), not both")
+        from .aircraft import load_aircraft
+
+        motion = motion_from_section(sec.section("motion"), start_x, lambda: load_aircraft(sec.path_value("aircraft")))
+    elif "speed" not in sec:
+        raise sec.error(None, "missing key 'speed' (or 'motion', a speed profile)")
+    if "criterion" in sec:
+        try:
+            criterion = parse_criterion(sec.data["criterion"])
+        except ValueError as exc:
+            raise sec.error("criterion", f"{exc}; expected e.g. '0.4 g'") from None
+    return motion, criterion
 
 
 def _check_output_path(p: Path, out) -> None:

@@ -30,7 +30,7 @@ def register(sub) -> None:
 
 def cmd_benchmark(args) -> int:
     t_import = time.process_time()
-    from .. import benchmark as bm
+    from .. import paper_benchmark as bm
     from ..units import to_si
 
     if args.repeat < 1:

@@ -32,6 +32,10 @@ def register(sub) -> None:
                         "<name>.interrupted.mcap and the existing file is kept); never an input file")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress, no summary")
     r.add_argument("--units", choices=("us", "si"), default="us", help="units of the summary (default us)")
+    r.add_argument("--criterion", help="ride-quality criterion for the exceedances, e.g. '0.3 g' (default: the "
+                                       "scenario's criterion, else 0.4 g, NASA, Morris & Hall 1965)")
+    r.add_argument("--exceedances", metavar="OUT.csv", help="write every stretch where the pilot station or the CG "
+                                                           "exceeds the criterion to this CSV")
     r.set_defaults(func=cmd_run)
 
 
@@ -68,6 +72,15 @@ def cmd_run(args) -> int:
     check_output(out, kind="mcap", inputs=inputs + input_paths(scenario, model), force=args.force, option=option,
                  create_parent=True)
     ensure_parent(out, option)
+    if args.criterion:
+        from ..peaks import parse_criterion
+
+        try:
+            args.criterion_g = parse_criterion(args.criterion)
+        except ValueError as exc:
+            raise InputError(str(exc), key="--criterion") from None
+    if args.exceedances:
+        check_output(Path(args.exceedances), kind="csv", inputs=inputs, force=args.force, option="--exceedances")
     sink = McapSink(out, force=args.force)
     for note in sink.claim():  # one run per output file; partials of killed runs kept
         print(f"taxi-sim: note: {note}", file=sys.stderr)
@@ -96,7 +109,8 @@ def _run(args, scenario, model, sink, out) -> int:
     try:
         with signals_as_interrupts() as signals:
             try:
-                result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress)
+                result = simulate(scenario, model=model, sinks=[sink], keep=False, progress=progress,
+                                  criterion_g=getattr(args, "criterion_g", None))
             except SimulationError as exc:  # the run could not start (trim): bad input
                 where = _abort(sink, "failed", str(exc))
                 raise InputError(f"the run cannot start: {exc}; {where}") from None
@@ -117,6 +131,10 @@ def _run(args, scenario, model, sink, out) -> int:
     if result.status != "ok" and _at_start(result):
         raise InputError(f"the run cannot start: {result.reason} (the MCAP file {final} records it)",
                          file=scenario.path or None, key="start_x")
+    if args.exceedances:
+        from ..peaks import write_csv
+
+        write_csv(args.exceedances, result.exceedances)
     if not args.quiet:
         print(run_summary(result, final, units=args.units))
     if result.status != "ok":

@@ -1,4 +1,6 @@
-"""The paper's 60-knot bench-mark: both tire models over the three profiles, CPU time compared.
+"""The paper's 60-knot bench-mark (``taxi-sim benchmark``): both tire models over three profiles, CPU compared.
+
+(Not to be confused with ``benchmarks/``, the performance scripts.)  Peaks are those of the solution.
 
 The paper: with the pneumatic tire model the taxi simulation costs within
 1 % of the CPU time it costs with the point-contact spring model.  Here each
@@ -33,7 +35,7 @@ def default_scenario_dir() -> Path:
 def machine_info() -> dict:
     import numpy as np
 
-    from .tire import kernels
+    from .kernels import tire as kernels
 
     info = {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
             "cpu_count": os.cpu_count(), "python": sys.version.split()[0], "numpy": np.__version__,
@@ -49,7 +51,9 @@ def machine_info() -> dict:
 
 def _peaks(result) -> dict:
     pk = result.peaks
+    st = pk.get("stations", {})
     return {"pilot_accel_g": pk["stations_accel_g"].get("pilot"), "cg_accel_g": pk["stations_accel_g"].get("cg"),
+            "pilot_t_s": st.get("pilot", {}).get("accel_g_t_s"), "cg_t_s": st.get("cg", {}).get("accel_g_t_s"),
             "struts": {s: {"max_vertical_N": d["max_vertical_N"], "max_abs_drag_N": d["max_abs_drag_N"]}
                        for s, d in pk["struts"].items()}}
 
