@@ -92,8 +92,12 @@ SCHEMA = Schema("scenario", (
     Key("description", "text", None, "free text"),
     Key("aircraft", "path", REQUIRED, "aircraft file (`aircraft/*.yaml`)", check=_input_file("aircraft")),
     Key("runway", "path", REQUIRED, "runway file (`runways/*.yaml`)", check=_input_file("runway")),
-    Key("speed", "speed", REQUIRED, "forward speed, held constant (`'60 kn'`)", positive=True, range=SPEED_RANGE,
-        why="0.2 kn, a crawl, to 290 kn, past any rotation speed"),
+    Key("speed", "speed", None, "forward speed, held constant (`'60 kn'`); give it or `motion`", positive=True,
+        range=SPEED_RANGE, why="0.2 kn, a crawl, to 290 kn, past any rotation speed"),
+    Key("motion", "any", None, "a speed profile instead of `speed`: constant, takeoff roll or landing roll-out "
+        "(see Speed profiles below)"),
+    Key("criterion", "any", None, "ride-quality criterion on the pilot station and CG, default `'0.4 g'` (NASA, "
+        "Morris & Hall 1965)"),
     Key("start_x", "length", REQUIRED, "runway x of the nose-gear axle at t = 0", range=START_X_RANGE,
         why="100 km either way of the runway's datum"),
     Key("duration", "time", REQUIRED, "simulated time (`'2 s'`)", positive=True, range=DURATION_RANGE,
@@ -149,6 +153,8 @@ class Scenario:
     rtol: float = DEFAULT_RTOL
     atol: float = DEFAULT_ATOL
     max_step: float | None = None
+    motion: object = None           # taxi_sim.motion.Motion; None: constant ``speed``
+    criterion: float | None = None  # ride-quality criterion [g] (taxi_sim.peaks), None: 0.4 g
     name: str = ""
     description: str = ""
     path: str = ""
@@ -295,17 +301,42 @@ def load_scenario(path) -> Scenario:
     atol = s.get("atol", DEFAULT_ATOL) if s.get("atol") is not None else DEFAULT_ATOL
     check_tolerances(rtol, atol, lambda key, reason: (sol or sec).error(key, reason))
 
+    motion, criterion = _motion_and_criterion(sec, v["start_x"])
+    speed = float(motion.speed(0.0)) if motion is not None else v["speed"]
+
     def fail(attr, reason):  # anything the checks above let through
         key = FIELD_KEYS.get(attr, attr)
         return InputError(reason, file=str(path), key=key, line=lines.get(key))
 
-    values = dict(aircraft=v["aircraft"], runway=v["runway"], speed=v["speed"], start_x=v["start_x"],
+    values = dict(aircraft=v["aircraft"], runway=v["runway"], speed=speed, start_x=v["start_x"],
                   duration=v["duration"], tire_model=v["tire_model"], output_path=o.get("path"), output_rate=rate,
                   rtol=rtol, atol=atol, max_step=s.get("max_step"), name=v["name"] or Path(path).stem,
                   description=v["description"] or "", path=str(path),
-                  source=read_text(path, "scenario file"), lines=lines)
+                  source=read_text(path, "scenario file"), lines=lines, motion=motion, criterion=criterion)
     _check_values(SimpleNamespace(**values), fail)
     return Scenario(**values)
+
+
+def _motion_and_criterion(sec, start_x):
+    """The ``motion`` and ``criterion`` keys, read by taxi_sim.motion and taxi_sim.peaks."""
+    from .motion import motion_from_section
+    from .peaks import parse_criterion
+
+    motion = criterion = None
+    if "motion" in sec:
+        if "speed" in sec:
+            raise sec.error("speed", "give either speed (constant) or motion (a speed profile), not both")
+        from .aircraft import load_aircraft
+
+        motion = motion_from_section(sec.section("motion"), start_x, lambda: load_aircraft(sec.path_value("aircraft")))
+    elif "speed" not in sec:
+        raise sec.error(None, "missing key 'speed' (or 'motion', a speed profile)")
+    if "criterion" in sec:
+        try:
+            criterion = parse_criterion(sec.data["criterion"])
+        except ValueError as exc:
+            raise sec.error("criterion", f"{exc}; expected e.g. '0.4 g'") from None
+    return motion, criterion
 
 
 def _lines(sec) -> dict:
