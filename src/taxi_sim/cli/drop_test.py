@@ -48,10 +48,12 @@ def cmd_drop_test(args) -> int:
     if not 0.0 <= ratio <= 1.5:
         raise InputError(f"{ratio!r} is outside 0 to 1.5; expected wing lift / weight, 1.0 for FAR 25.473",
                          key="--lift-ratio")
-    for path, what in ((args.json, "JSON report"), (args.plot, "figure")):
-        if path and path != "-" and not Path(path).parent.is_dir():
-            raise InputError(f"the folder {str(Path(path).parent)!r} does not exist; expected a path for the {what}",
-                             key=path)
+    from ..outpaths import check_output
+
+    if args.json:
+        check_output(args.json, kind="json", inputs=(args.aircraft,), option="--json", stdout_ok=True)
+    if args.plot:
+        check_output(args.plot, kind="figure", inputs=(args.aircraft,), option="--plot")
     ac = load_aircraft(args.aircraft)
     names = [s.name for s in ac.struts]
     if args.strut not in names:

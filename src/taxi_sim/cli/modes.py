@@ -6,8 +6,6 @@ import json
 import math
 from pathlib import Path
 
-from ..errors import InputError
-
 
 def register(sub) -> None:
     m = sub.add_parser(
@@ -24,13 +22,6 @@ def register(sub) -> None:
     m.set_defaults(func=cmd_modes)
 
 
-def _output(path: str, what: str) -> Path:
-    p = Path(path)
-    if not p.parent.is_dir():
-        raise InputError(f"the folder {str(p.parent)!r} does not exist; expected a path for the {what}", key=path)
-    return p
-
-
 def report(ac) -> dict:
     """The JSON report of an aircraft's modes (orthogonality None for hand-given modes)."""
     sm = ac.structure
@@ -45,10 +36,12 @@ def cmd_modes(args) -> int:
     ac = load_aircraft(args.aircraft)
     rep = report(ac)
     sm = ac.structure
-    if args.json and args.json != "-":
-        _output(args.json, "JSON report")
+    from ..outpaths import check_output
+
+    if args.json:
+        check_output(args.json, kind="json", inputs=(args.aircraft,), option="--json", stdout_ok=True)
     if args.plot:
-        _output(args.plot, "figure")
+        check_output(args.plot, kind="figure", inputs=(args.aircraft,), option="--plot")
     if args.json != "-":
         print(f"{ac.name}: {len(ac.modes)} elastic mode(s), "
               + ("computed from the stick model (structure:)" if sm is not None else "given by hand (modes:)"))
