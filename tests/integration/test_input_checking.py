@@ -247,8 +247,8 @@ BAD_TRANSPORT = {
     "parked-beyond-full-stroke": ("    stroke: '20 in'                 # DESIGN range",
                                   "    stroke: '8 in'                 # DESIGN range",
                                   "struts.main-left-1.stroke", ["not less than the full stroke"]),
-    "cg-in-the-wrong-unit": ("    x: '-74.5 ft'                   # 49.7 %", "    x: '-74.5 psi'  # 49.7 %",
-                             "mass.cg.x", ["is a pressure, not a length"]),
+    "root-in-the-wrong-unit": ("    root_x: '-70.5 ft'", "    root_x: '-70.5 psi'",
+                               "structure.wing.root_x", ["is a pressure, not a length"]),
     "duplicate-wheel": ("  nose-right:  ", "  nose-left:   ", "wheels.nose-left", ["two wheels named 'nose-left'"],
                         "y_offset: '-11 in'"),
 }
