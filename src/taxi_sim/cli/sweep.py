@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError
+from .common import signals_as_interrupts
 
 
 def register(sub) -> None:
@@ -62,8 +63,16 @@ def cmd_sweep(args) -> int:
     if out.exists() and not out.is_dir():
         raise InputError("is a file; give a folder", file=str(out), key="--out")
     progress = None if args.quiet else _progress(sweep, out)
-    result = run_sweep(sweep, out, workers=workers, scheduler=args.scheduler, keep_mcap=args.keep_mcap,
-                       progress=progress)
+    with signals_as_interrupts() as signals:
+        try:
+            result = run_sweep(sweep, out, workers=workers, scheduler=args.scheduler, keep_mcap=args.keep_mcap,
+                               progress=progress, check=signals.check)
+        except KeyboardInterrupt as exc:
+            done = getattr(exc, "outcome", None)
+            kept = f"{len(done.rows)} of {len(sweep.cases)} cases finished" if done else "the finished cases"
+            print(f"taxi-sim sweep: stopped: {kept} (records in {out / 'cases'}, table in {out / 'results.csv'}); "
+                  f"run the same command again to resume: the finished cases are skipped", file=sys.stderr)
+            raise
     if not args.quiet:
         print(f"taxi-sim sweep: {sweep.name}: {len(sweep.cases)} cases, {result.ran} run now, {result.skipped} "
               f"done before, {result.failed} failed")

@@ -1,0 +1,167 @@
+"""One case of a sweep: run it and make its record (the CSV row, peaks, envelope, timing)."""
+
+from __future__ import annotations
+
+import os
+import socket
+import time
+from datetime import datetime, timezone
+from functools import lru_cache
+from pathlib import Path
+
+from typing import TYPE_CHECKING
+
+from ..errors import InputError
+from .overrides import apply_overrides
+
+if TYPE_CHECKING:
+    from .fileformat import Case
+
+#: Runway-x bin [m] of the acceleration envelope stored in each case record (``envelope``).
+ENVELOPE_BIN_M = 1.0
+#: Stations whose envelope is stored.
+ENVELOPE_STATIONS = ("pilot", "cg")
+
+
+@lru_cache(maxsize=32)
+def _load(kind: str, path: str, stamp: tuple):
+    from ..aircraft import load_aircraft
+    from ..runway import load_runway
+
+    return load_aircraft(path) if kind == "aircraft" else load_runway(path)
+
+
+def _cached(kind, path):
+    st = os.stat(path)
+    return _load(kind, str(path), (st.st_mtime_ns, st.st_size))
+
+
+def run_case(case: Case, mcap_dir: str | None = None, progress=None) -> dict:
+    """Run one case and return its record (never raises for a failed run).
+
+    Parameters
+    ----------
+    case : Case
+    mcap_dir : str, optional
+        Write the case's time history to ``<mcap_dir>/<id>.mcap``.
+    progress : callable, optional
+        Handed to :func:`taxi_sim.simulate` (a signal check that raises
+        KeyboardInterrupt stops the case; the interrupt propagates).
+
+    Returns
+    -------
+    dict
+        ``row`` (the CSV row: inputs, status, error, peaks, solver figures;
+        ``cpu_s`` the CPU time of the whole case, loading the files, building
+        the model and writing the MCAP file included, ``sim_cpu_s`` that of
+        trim and integration, ``wall_s`` the run's real time),
+        ``worker``, ``started_utc``, ``finished_utc`` and, when the run
+        result has it, ``envelope``: per station of :data:`ENVELOPE_STATIONS`,
+        the largest |acceleration| per runway-x bin of the nose gear
+        (``bin_m``, ``x_edges_m``, ``peak_abs_g``; null for an empty bin).  A run whose status is
+        'failed', bad input found only when the case is built (a start too
+        close to the profile's end, say) or any exception gives status
+        'failed' and the error text; peaks of a failed run cover the run up
+        to the fault (``t_end_s``).
+    """
+    from ..errors import SimulationError
+    from ..simulation import build_model, simulate
+    from ..sinks import McapSink
+
+    started, cpu0 = _now(), time.process_time()
+    row = {"case_id": case.id, "status": "failed", "error": "", **case.inputs}
+    sink = envelope = None
+    try:
+        sc = case.scenario
+        aircraft = apply_overrides(_cached("aircraft", sc.aircraft), case.aircraft_overrides)
+        model = build_model(sc, aircraft=aircraft, runway=_cached("runway", sc.runway))
+        if mcap_dir:
+            sink = McapSink(Path(mcap_dir) / f"{case.id}.mcap")
+        result = simulate(sc, model=model, sinks=[sink] if sink else [], keep=False, progress=progress)
+        row.update(status=result.status, error=result.reason)
+        row.update(_peak_columns(result, aircraft))
+        envelope = _envelope(result)
+    except Exception as exc:  # noqa: BLE001 - a case's error is recorded, the sweep goes on
+        if sink is not None and isinstance(exc, SimulationError):
+            sink.abort("failed", str(exc))
+        row["error"] = str(exc) if isinstance(exc, (InputError, SimulationError)) else f"{type(exc).__name__}: {exc}"
+    row["cpu_s"] = time.process_time() - cpu0
+    record = {"row": row, "worker": f"{socket.gethostname()}:{os.getpid()}", "started_utc": started,
+              "finished_utc": _now()}
+    if envelope:
+        record["envelope"] = envelope
+    return record
+
+
+def warm_up(case: Case) -> None:
+    """Load what a case needs once (modules, input files, compiled code): a run of two output steps."""
+    from ..simulation import build_model, simulate
+
+    sc = case.scenario
+    sc = sc.with_(duration=min(sc.duration, 2.0 / sc.output_rate))
+    try:
+        aircraft = apply_overrides(_cached("aircraft", sc.aircraft), case.aircraft_overrides)
+        simulate(sc, model=build_model(sc, aircraft=aircraft, runway=_cached("runway", sc.runway)),
+                 keep=False)
+    except Exception:  # noqa: BLE001 - the real case will say what is wrong
+        pass
+
+
+def _envelope(result) -> dict | None:
+    """``RunResult.envelope(station, bin)`` of the pilot and CG stations, JSON-ready (None without it)."""
+    envelope = getattr(result, "envelope", None)
+    if not callable(envelope):
+        return None
+    out = {}
+    for station in ENVELOPE_STATIONS:
+        try:
+            edges, peak = envelope(station, ENVELOPE_BIN_M)
+        except (KeyError, ValueError):
+            continue
+        out[station] = {"bin_m": ENVELOPE_BIN_M, "x_edges_m": [float(x) for x in edges],
+                        "peak_abs_g": [float(g) if g == g else None for g in peak]}
+    return out or None
+
+
+def _peak_columns(result, aircraft) -> dict:
+    """The sweep's peak columns: ``taxi_sim.peaks.sweep_columns`` when it exists, and the solver figures."""
+    try:
+        from ..peaks import sweep_columns
+    except ImportError:
+        sweep_columns = None
+    st = result.stats
+    cols = sweep_columns(result) if sweep_columns is not None else _peak_columns_0_1(result, aircraft)
+    cols.update(sim_cpu_s=st["cpu_s"] + st["trim_cpu_s"], wall_s=st["wall_s"], steps=st["steps"],
+                t_end_s=st["t_end_s"])
+    return cols
+
+
+def _peak_columns_0_1(result, aircraft) -> dict:
+    """The peak columns of taxi-sim 0.1, from ``result.peaks`` (used until the signal table provides them)."""
+    p, m = result.peaks, result.model
+    static = {n: float(result.trim.tire_vertical[m.wheel_strut == i].sum()) for i, n in enumerate(m.strut_names)}
+    cols = {f"peak_{name}_accel_g": g for name, g in p["stations_accel_g"].items()}
+    nose = aircraft.nose_strut.name
+    mains = [s.name for s in aircraft.struts if s.name != nose]
+    for gear, names in (("nose_gear", [nose]), ("main_gear", mains)):
+        if names:  # over the gear's struts: the largest peak (and which strut), static load and drag
+            top = max(names, key=lambda n: p["struts"][n]["max_vertical_N"])
+            cols.update({f"{gear}.strut": top, f"{gear}.max_vertical_N": p["struts"][top]["max_vertical_N"],
+                         f"{gear}.static_vertical_N": max(static[n] for n in names),
+                         f"{gear}.max_abs_drag_N": max(p["struts"][n]["max_abs_drag_N"] for n in names)})
+    cols["any_strut_bottomed"] = any(d["bottomed"] for d in p["struts"].values())
+    cols["any_tire_bottomed"] = any(d["tire_bottomed"] for d in p["wheels"].values())
+    cols["any_wheel_hop"] = any(d["hop"] for d in p["wheels"].values())
+    for name, d in p["struts"].items():
+        cols[f"strut.{name}.static_vertical_N"] = static[name]
+        for q in ("max_vertical_N", "min_vertical_N", "max_abs_drag_N", "min_stroke_m", "max_stroke_m",
+                  "bottomed", "topped_out"):
+            cols[f"strut.{name}.{q}"] = d[q]
+    for name, d in p["wheels"].items():
+        cols[f"wheel.{name}.hop"] = d["hop"]
+        cols[f"wheel.{name}.tire_bottomed"] = d["tire_bottomed"]
+    return cols
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
