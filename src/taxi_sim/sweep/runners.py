@@ -1,13 +1,19 @@
 """Running a sweep's cases and keeping their records: this process with warm local workers, or Dask.
 
 Local runs (:class:`LocalRunner`): this process runs cases from the start,
-longest first; with ``workers`` = N > 1 it also starts N - 1 worker processes
-(``spawn``) at once, each of which imports taxi-sim, loads the compiled code
-and the input files (:func:`.case.warm_up`) and then takes cases one after
-the other for the rest of the sweep (two in hand, so that it never waits for
-this process). After two cases of its own this process knows what a warm case
-costs; if the cases left are worth less than a worker's start-up
-(:data:`WORKER_START_S`), the workers are stopped and the sweep goes on here.
+longest first; with ``workers`` = N > 1 it also has N - 1 worker processes,
+each started once, which take cases one after the other for the rest of the
+sweep (two in hand, so that none waits for this process):
+
+* on Linux (one thread), after this process's second case, when the cases left
+  are worth more than :data:`WORKER_FORK_S` at the measured warm-case time, it
+  forks N - 1 copies of itself: modules, unit registry, compiled code and input
+  files are already loaded, so they are warm at once;
+* elsewhere (or with ``TAXI_SIM_SWEEP_START=spawn``) it spawns them at the
+  start; each imports taxi-sim and warms up on the first case
+  (:func:`.case.warm_up`) while this process runs cases, and after two cases
+  of its own, if the cases left are worth less than a worker's start-up
+  (:data:`WORKER_START_S`), the workers not yet ready are stopped.
 
 Records (``cases/<id>.json``) are written atomically by this process as each
 case finishes. ``check()`` (the command line's signal state) is called between
@@ -36,6 +42,9 @@ from .results import write_results
 #: Wall time [s] before a spawned worker's first case on the 2-core machine (interpreter, imports, compiled
 #: code; docs/performance.md): workers are kept only while the cases left are worth more than this.
 WORKER_START_S = 1.5
+#: Wall time [s] to fork a warm worker (a copy of this process): workers are forked after this process's second
+#: case when the cases left are worth more than this.
+WORKER_FORK_S = 0.2
 #: Seconds between signal checks while this process waits for workers.
 POLL_S = 0.25
 #: Seconds a Dask scheduler has to answer.
@@ -163,11 +172,11 @@ def _failed_record(case, reason: str) -> dict:
 class _Worker:
     """A worker process and the cases it holds."""
 
-    def __init__(self, ctx, first_case, mcap_dir):
+    def __init__(self, ctx, first_case, others=()):
         from .worker import main
 
         self.conn, child = ctx.Pipe()
-        self.proc = ctx.Process(target=main, args=(child, first_case), daemon=True,
+        self.proc = ctx.Process(target=main, args=(child, first_case, [w.conn for w in others]), daemon=True,
                                 name="taxi-sim sweep worker")
         self.proc.start()
         child.close()
@@ -191,10 +200,10 @@ class LocalRunner:
 
     def run(self, cases, mcap_dir, check):
         queue = deque(_longest_first(cases))
-        if self.workers > 1 and len(queue) >= 3:
-            ctx = multiprocessing.get_context("spawn")
-            self.pool = [_Worker(ctx, queue[0], mcap_dir) for _ in range(self.workers - 1)]
         self.mcap_dir = mcap_dir
+        fork = _can_fork()
+        if self.workers > 1 and len(queue) >= 3 and not fork:
+            self._start("spawn", queue[0])
         mine, warm = 0, None
         while queue or any(w.held for w in self.pool):
             yield from self._collect(queue, block=False, check=check)
@@ -205,11 +214,18 @@ class LocalRunner:
                 mine += 1
                 if mine == 2:
                     warm = time.perf_counter() - t0
+                    if fork and self.workers > 1 and len(queue) * warm > WORKER_FORK_S:
+                        self._start("fork", None)  # copies of this warm process: ready at once
                     self._worth_it(len(queue), warm)
                 yield case, rec
             else:
                 yield from self._collect(queue, block=True, check=check)
             check()
+
+    def _start(self, method: str, first_case) -> None:
+        ctx = multiprocessing.get_context(method)
+        for _ in range(self.workers - 1):
+            self.pool.append(_Worker(ctx, first_case, self.pool))
 
     def _worth_it(self, left: int, warm: float) -> None:
         """Stop the workers that are not ready yet if the cases left cost less than starting them."""
@@ -277,6 +293,15 @@ class LocalRunner:
         for w in self.pool:
             self._stop(w, now)
         self.pool = []
+
+
+def _can_fork() -> bool:
+    """Fork warm copies of this process (Linux, one thread) rather than spawn fresh interpreters."""
+    import sys
+    import threading
+
+    return (sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
+            and threading.active_count() == 1 and os.environ.get("TAXI_SIM_SWEEP_START", "") != "spawn")
 
 
 # ============================================================================ Dask
