@@ -26,8 +26,8 @@ from clitools import assert_one_line_error, run_cli  # noqa: E402
 from taxi_sim.errors import InputError
 from taxi_sim.model import AircraftModel
 from taxi_sim.runway import load_runway
-from taxi_sim.scenario import (MAX_OUTPUT_RATE, MAX_SAMPLES, check_output_rate, check_start_conditions,
-                               load_scenario)
+from taxi_sim.scenario import MAX_OUTPUT_RATE, MAX_SAMPLES, check_output_rate, load_scenario
+from taxi_sim.startcheck import check_start_conditions
 from taxi_sim.simulation import build_model
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -430,9 +430,9 @@ BAD_SCENARIOS = {
     "output-path-a-folder": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: .}", "output.path",
                              ["is a folder", "MCAP file name"]),
     "output-path-not-mcap": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: run.csv}", "output.path",
-                             ["does not end in .mcap", "'out/run.mcap'"]),
+                             ["extension '.csv'", "ending in .mcap"]),
     "output-path-under-a-file": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: runway.yaml/x.mcap}",
-                                 "output.path", ["is a file", "cannot be created"]),
+                                 "output.path", ["is a file", "not a folder"]),
 }
 
 
@@ -449,14 +449,13 @@ def test_bad_scenario_file(capsys, tmp_path, case, command):
 
 
 @pytest.mark.parametrize("command", ["check", "run"])
-@pytest.mark.parametrize("start_x, needle", [("1 m", "before the profile's first vertex"),
-                                              ("2995 m", "past the profile's last vertex")])
-def test_start_position_off_the_profile(capsys, tmp_path, command, start_x, needle):
+@pytest.mark.parametrize("start_x", ["1 m", "2995 m"])
+def test_start_position_off_the_profile_is_level_ground(capsys, tmp_path, command, start_x):
+    """Issue 12.1: beyond the profile's ends the ground is level; a run may start anywhere."""
     inputs = Inputs(tmp_path)
     bad = inputs.edit("scenario", "start_x: 100 m", f"start_x: {start_x}")
     rc, out, err = run_cli(capsys, *inputs.commands(bad)[command])
-    assert_one_line_error(rc, out, err, f"{bad.name}", "start_x: ", needle)
-    no_mcap_left(tmp_path)
+    assert rc == 0, err
 
 
 def test_scenario_lines_are_kept_for_later_checks(tmp_path):
