@@ -80,3 +80,18 @@ def test_plot_sweep_map_from_a_real_sweep(tmp_path, capsys):
     text = capsys.readouterr().out
     assert rc == 0 and f"wrote {tmp_path / 'map.png'}" in text
     assert (tmp_path / "map.png").stat().st_size > 1000
+
+
+def test_gear_columns_from_the_per_strut_columns():
+    from taxi_sim.plots.sweep import gear_columns
+
+    row = {"strut.nose.max_vertical_N": 9e5, "strut.m1.max_vertical_N": 4e5, "strut.m2.max_vertical_N": 5e5,
+           "strut.m2.static_vertical_N": 3e5}
+    plain, = gear_columns([row])
+    assert plain["main_gear.max_vertical_N"] == 9e5  # the nose strut is not known: the most loaded strut
+    assert "nose_gear.max_vertical_N" not in plain
+    named, = gear_columns([{**row, "nose_strut": "nose"}])
+    assert named["main_gear.max_vertical_N"] == 5e5 and named["main_gear.static_vertical_N"] == 3e5
+    assert named["nose_gear.max_vertical_N"] == 9e5
+    kept, = gear_columns([{"main_gear.max_vertical_N": 1.0, **row}])
+    assert kept["main_gear.max_vertical_N"] == 1.0

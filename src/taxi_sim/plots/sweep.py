@@ -2,8 +2,8 @@
 
 Four panels, against forward speed: (a) pilot-station and (b) CG peak
 incremental vertical acceleration (the magnitude of the signed peak) with
-the 0.4 g comfort threshold; (c) main gear (the most loaded main strut) and (d) nose gear peak
-vertical load.  One line per profile and tire model:
+the 0.4 g criterion (taxi_sim.peaks.CRITERION_G); (c) main gear (the most loaded main strut) and
+(d) nose gear peak vertical load (when the rows name the nose strut, see :func:`gear_columns`).  One line per profile and tire model:
 colour by profile (and any other swept input), line style by tire model
 (pneumatic solid, spring dashed); the load panels also show the strut's
 static load at trim (dotted), which taxi lift lowers as speed grows.  On every line the **critical speed**, the
@@ -18,9 +18,10 @@ from __future__ import annotations
 import math
 
 from ..units import display
+from .meta import default_criterion_g
 from .style import figure, save
 
-COMFORT_G = 0.4
+COMFORT_G = default_criterion_g()
 PROFILE_COLORS = ("#1f4e9c", "#c0392b", "#2e8b57", "#d68910", "#7d3c98", "#17a589", "#5d6d7e", "#a04000",
                   "#e84393", "#808000")
 MODEL_STYLES = {"pneumatic": "-", "spring": (0, (5, 2))}
@@ -31,6 +32,34 @@ GROUP_SKIP = ("case_id", "status", "error", "speed_mps", "duration_s", "tire_mod
 PANELS = (("peak_pilot_accel_g", "Pilot station", "accel"), ("peak_cg_accel_g", "CG", "accel"),
           ("main_gear.max_vertical_N", "Main gear (most loaded strut)", "load"),
           ("nose_gear.max_vertical_N", "Nose gear", "load"))
+
+
+def gear_columns(rows) -> list[dict]:
+    """Rows with ``main_gear.*`` / ``nose_gear.*`` load columns, derived from the per-strut columns when absent.
+
+    Main gear: per row the largest ``strut.<name>.max_vertical_N`` over the struts
+    other than the nose strut (and that strut's ``static_vertical_N``).  Nose
+    gear: ``strut.<nose>.*`` when the row names its nose strut (``nose_strut``);
+    without it the nose panel is left out rather than guessed from names.
+    """
+    out = []
+    for r in rows:
+        r = dict(r)
+        if "main_gear.max_vertical_N" not in r:
+            nose = r.get("nose_strut")
+            struts = [k[len("strut."):-len(".max_vertical_N")] for k in r
+                      if k.startswith("strut.") and k.endswith(".max_vertical_N")]
+            loads = {s: r[f"strut.{s}.max_vertical_N"] for s in struts if s != nose
+                     and isinstance(r.get(f"strut.{s}.max_vertical_N"), (int, float))}
+            if loads:
+                top = max(loads, key=loads.get)
+                r["main_gear.max_vertical_N"] = loads[top]
+                r["main_gear.static_vertical_N"] = r.get(f"strut.{top}.static_vertical_N")
+            if nose and f"strut.{nose}.max_vertical_N" in r:
+                r["nose_gear.max_vertical_N"] = r[f"strut.{nose}.max_vertical_N"]
+                r["nose_gear.static_vertical_N"] = r.get(f"strut.{nose}.static_vertical_N")
+        out.append(r)
+    return out
 
 
 def _inputs(rows) -> list[str]:
@@ -88,6 +117,7 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
     """Write the four-panel figure of peaks against speed (see the module docstring)."""
     import matplotlib.lines as mlines
 
+    rows = gear_columns(rows)
     ls, fs = display(units, "speed")
     lf, ff = display(units, "force")
     ff, lf = (ff / 1000, "1,000 lbf") if units == "us" else (ff, lf)
@@ -145,6 +175,7 @@ def sweep_figure(rows, path, units: str = "us", title: str | None = None) -> Non
 
 def critical_table(rows, units: str = "us") -> str:
     """Critical speeds of pilot and CG acceleration and gear loads, as a Markdown table."""
+    rows = gear_columns(rows)
     ls, fs = display(units, "speed")
     lf, ff = display(units, "force")
     cols = [(c, n) for c, n, _ in PANELS if any(c in r for r in rows)]
