@@ -6,9 +6,9 @@ Run from the repository root:
 
 Writes docs/figures/runway-features.png, runway-iso8608-psd.png, runway-tracks.png,
 profile-measured-3track.png, along-runway-bump.png and along-runway-takeoff.png (running the
-bump scenario and the takeoff roll over the three-track runway), sweep-station-speed-map.png (a
-speed sweep over the three-track runway, each case's envelope from ``RunResult.envelope`` written
-as the sweep's case records, drawn by ``plot-sweep --map``'s function), and rewrites
+bump scenario and the takeoff roll over the three-track runway), sweep-station-speed-map.png
+(``taxi-sim sweep`` over 40-140 kn on the three-track runway, the nose gear from 1,100 m for 6 s,
+then ``taxi-sim plot-sweep --map``), and rewrites
 the key tables between the ``<!-- schema:NAME -->`` markers of docs/runway-format.md from the
 runway schemas, so neither can drift from the code.
 """
@@ -156,30 +156,16 @@ def takeoff_figure():
 
 
 def sweep_map_figure():
-    import json
-
-    from taxi_sim import load_scenario, simulate
-    from taxi_sim.plots.sweepmap import station_speed_map
-
-    rows = []
+    """``taxi-sim sweep`` over speeds on the three-track runway, then ``plot-sweep --map``."""
     with tempfile.TemporaryDirectory() as tmp:
-        cases = Path(tmp) / "cases"
-        cases.mkdir()
-        for k, kn in enumerate(range(40, 150, 10)):
-            v = kn * KNOT
-            sc = load_scenario(_scenario(Path(tmp), f"v{kn}", "measured-3track.yaml", kn, 1000.0, 300.0 / v))
-            r = simulate(sc, keep=False)
-            env = {}
-            for station in ("pilot", "cg"):
-                edges, peak = r.envelope(station, 5.0)
-                env[station] = {"x_m": edges.tolist(), "peak_g": peak.tolist()}
-            cid = f"v{kn:03d}"
-            (cases / f"{cid}.json").write_text(json.dumps({"envelope": env}))
-            rows.append({"case_id": cid, "status": r.status, "speed_mps": v, "runway": "measured-3track",
-                         "tire_model": "pneumatic"})
-        station_speed_map(rows, cases, FIG / "sweep-station-speed-map.png",
-                          title="measured-3track, 40-140 kn (nose gear from 1,000 to 1,300 m): peak acceleration "
-                                "by station and speed")
+        base = _scenario(Path(tmp), "base", "measured-3track.yaml", 60.0, 1100.0, 6.0)
+        sweep = Path(tmp) / "speeds.yaml"
+        sweep.write_text(f"name: measured-3track-speeds\nbase: {base.as_posix()}\naxes:\n"
+                         "  speed: {from: 40 kn, to: 140 kn, step: 10 kn}\n", encoding="utf-8")
+        out = Path(tmp) / "out"
+        run_cli("sweep", sweep, "--out", out, "--quiet")
+        run_cli("plot-sweep", out / "results.csv", "-o", Path(tmp) / "speeds.png", "--map",
+                "docs/figures/sweep-station-speed-map.png")
 
 
 def schema_tables():

@@ -3,8 +3,8 @@ speed, the pilot station and the CG peak.
 
 For a sweep over speeds on one runway, each case record (``OUT/cases/<id>.json``)
 holds the envelope of the solution per runway-x bin of the nose gear
-(``envelope``: station -> ``{"x_m": [bin edges], "peak_g": [largest |a| per bin]}``,
-computed by ``RunResult.envelope``).  The map colours each (station bin, speed)
+(``envelope``: station -> ``{"x_m": [bin edges], "peak_g": [largest |a| per bin]}``, or
+``x_edges_m`` / ``peak_abs_g`` as the sweep writes them; computed by ``RunResult.envelope``).  The map colours each (station bin, speed)
 cell by that peak; the criterion's contour is drawn and the largest cell marked:
 the critical bump and the critical speed at a glance.
 """
@@ -22,6 +22,8 @@ from .meta import default_criterion_g
 from .style import save
 
 STATIONS = (("pilot", "Pilot station"), ("cg", "CG"))
+#: Key pairs (bin edges, peaks) of an envelope: the contract's, and the sweep writer's.
+ENVELOPE_KEYS = (("x_m", "peak_g"), ("x_edges_m", "peak_abs_g"))
 KNOT = 0.514444444444
 
 
@@ -44,9 +46,14 @@ def read_envelopes(rows, cases_dir) -> list[tuple[dict, dict]]:
 
 def grid(pairs, station: str):
     """(x edges [m], speeds [m/s], peak |g| array (speeds x bins)) of one station, on common bins."""
-    cases = [(float(r["speed_mps"]), e[station]) for r, e in pairs if isinstance(e.get(station), dict)]
-    cases = [(v, np.asarray(s["x_m"], dtype=float), np.asarray(s["peak_g"], dtype=float)) for v, s in cases
-             if len(s.get("x_m", ())) >= 2 and len(s.get("peak_g", ())) == len(s["x_m"]) - 1]
+    cases = []
+    for r, e in pairs:
+        s = e.get(station)
+        if not isinstance(s, dict):
+            continue
+        x, g = (s.get(k) for k in next((ks for ks in ENVELOPE_KEYS if ks[0] in s), ENVELOPE_KEYS[0]))
+        if x is not None and g is not None and len(x) >= 2 and len(g) == len(x) - 1:
+            cases.append((float(r["speed_mps"]), np.asarray(x, dtype=float), np.asarray(g, dtype=float)))
     if not cases:
         return None
     width = min(float(np.median(np.diff(x))) for _, x, _ in cases)
