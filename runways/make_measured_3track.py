@@ -2,7 +2,7 @@
 
 Run from the repository root: ``python runways/make_measured_3track.py``.  Deterministic (fixed
 seeds).  2,000 m at 0.25-ft (0.0762 m) spacing, three channels as a multi-track inertial profiler
-records them (nose track at y = 0, main-gear tracks at y = +-5 m):
+records them (nose track at y = 0, main-gear tracks at y = +-3.8 m, set in measured-3track.yaml):
 
 - long waves common to all tracks: ISO 8608 class B roughness from 0.0005 to 0.05 cycles/m
   (wavelengths 20 m to 2 km) plus a 1.2-m crest over the runway's length (a vertical curve);
