@@ -47,3 +47,21 @@ def test_profile_refuses_bad_options(capsys, tmp_path):
     rc, out, err = run_cli(capsys, "profile", ROOT / "runways" / "flat.yaml", "--json",
                            ROOT / "runways" / "flat.yaml")
     assert_one_line_error(rc, out, err, "--json", "expected a JSON file")
+
+
+def test_a_high_pass_filtered_profile_gives_one_warning_line(capsys, tmp_path):
+    import numpy as np
+    from scipy import signal
+
+    from taxi_sim.runway import ISO8608_GD0, random_roughness
+
+    p = random_roughness(0.0, 1000.0, ISO8608_GD0["C"], spacing=0.1, seed=3, band=(1e-3, 5.0))
+    sos = signal.butter(4, (1 / 30) / (0.5 / 0.1), btype="highpass", output="sos")
+    np.savetxt(tmp_path / "hp.csv", np.column_stack([p.x, signal.sosfiltfilt(sos, p.z)]), delimiter=",",
+               header="x,z", comments="")
+    (tmp_path / "hp.yaml").write_text("csv: hp.csv\n")
+    for command in (["check", tmp_path / "hp.yaml"], ["profile", tmp_path / "hp.yaml"]):
+        rc, out, err = run_cli(capsys, *command)
+        assert rc == 0
+        lines = [ln for ln in err.splitlines() if ln.strip()]
+        assert len(lines) == 1 and lines[0].startswith("taxi-sim: warning: profile") and "high-pass" in lines[0]

@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 
 from .. import __version__
 from .common import Parser, prepare_argv
@@ -59,7 +60,13 @@ def main(argv=None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
-    return run_guarded(args.func, args)
+    with warnings.catch_warnings():
+        warnings.showwarning = _one_line_warning  # e.g. a runway profile that looks high-pass filtered
+        return run_guarded(args.func, args)
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"taxi-sim: warning: {message}", file=file or sys.stderr)
 
 
 if __name__ == "__main__":  # pragma: no cover
