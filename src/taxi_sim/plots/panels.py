@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from .labels import field_unit, ylabel
+from .labels import description, field_unit, ylabel
 from .meta import choose_main, nose_strut, struts
 
 #: Colours of topics when a single run is plotted with ``signals``.
@@ -156,6 +156,7 @@ def signal_panels(runs, patterns, units):
             for i in range(len(runs)):
                 lines.append(Line(i, topic, field, style, topic, color))
         where = topics[0] if len(topics) == 1 else f"{len(topics)} topics"
-        panels.append(Panel(f"{fu.quantity} ({field}): {where}", ylabel(fu), fu.factor, lines,
+        what = description(topics[0], field) or fu.quantity  # the signal table's words when it has the field
+        panels.append(Panel(f"{what[:1].upper() + what[1:]} ({field}): {where}", ylabel(fu), fu.factor, lines,
                              zero=not boolean, boolean=boolean))
     return panels
