@@ -65,3 +65,12 @@ def test_a_high_pass_filtered_profile_gives_one_warning_line(capsys, tmp_path):
         assert rc == 0
         lines = [ln for ln in err.splitlines() if ln.strip()]
         assert len(lines) == 1 and lines[0].startswith("taxi-sim: warning: profile") and "high-pass" in lines[0]
+
+
+def test_excursion_takes_a_track_by_name(capsys):
+    args = ["excursion", ROOT / "aircraft" / "tires" / "c130-20.00-20.yaml", ROOT / "runways" / "measured-3track.yaml",
+            "--axle-height", "1250 mm", "--from", "1150 m", "--to", "1151 m", "--step", "0.5 m"]
+    rc, out, err = run_cli(capsys, *args, "--track", "left-main")
+    assert rc == 0, err
+    rc, out, err = run_cli(capsys, *args, "--track", "middle")
+    assert_one_line_error(rc, out, err, "--track", "left-main")

@@ -32,7 +32,9 @@ def register(sub) -> None:
     e.add_argument("--to", dest="x_to", required=True, help="last axle x")
     e.add_argument("--step", required=True, help="axle x increment, e.g. '0.25 in'")
     e.add_argument("--model", choices=("pneumatic", "spring"), default="pneumatic", help="model for the CSV")
-    e.add_argument("--side", choices=("left", "right"), default="left", help="profile side, for runways that differ")
+    e.add_argument("--side", choices=("left", "right"), default="left",
+                   help="profile side, for runways that differ (the leftmost or rightmost track)")
+    e.add_argument("--track", metavar="NAME", help="the runway track to use (a name under 'tracks:'; overrides --side)")
     e.add_argument("--csv", help="write the CSV here ('-' for standard output); SI units; never over an input")
     e.add_argument("--plot", help="write the figure here (.png, .pdf, .svg)")
     e.add_argument("--title", help="figure title")
@@ -85,7 +87,7 @@ def cmd_excursion(args) -> int:
     tire = load_tire(args.tire)
     runway = load_runway(args.runway)
     _outputs(args, [args.tire, args.runway, *getattr(runway, "csv_paths", ())])
-    profile = runway.profile_for(1.0 if args.side == "left" else -1.0)
+    profile = _track(runway, args.track) if args.track else runway.left if args.side == "left" else runway.right
     x = x0 + dx * np.arange(int(np.floor((x1 - x0) / dx + 1e-9)) + 1)
     models = {"pneumatic": PneumaticTire(tire), "spring": SpringTire(tire)}
     started(args)
@@ -163,3 +165,12 @@ def cmd_load_deflection(args) -> int:
         if path and path != "-":
             say(f"  wrote {path}")
     return 0
+
+
+def _track(runway, name):
+    """The profile of the track called ``name`` (runway workstream)."""
+    try:
+        return runway.track(name).profile
+    except KeyError:
+        raise InputError(f"runway {runway.name!r} has no track {name!r}; its tracks: "
+                         f"{', '.join(t.name for t in runway.tracks)}", key="--track") from None
