@@ -440,6 +440,6 @@ def run_metadata(scenario, model, tr, max_step, length) -> dict:
                      "stations": model.station_names, "nose_strut": ac.nose_strut.name,
                      "wheel_strut": {w.name: w.strut for w in ac.wheels}},
         "runway": {"name": model.runway.name, "path": str(model.runway.path or ""),
-                   "obstacles_m": [list(o) for o in model.runway.left.obstacles()]},
+                   "obstacles_m": [list(o) for o in model.runway.obstacles()]},
         "trim": tr.as_dict(model),
     }
