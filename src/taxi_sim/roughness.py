@@ -134,10 +134,9 @@ def iri(x, z, *, segment: float | None = None, dx: float = IRI_DX, start: float 
     if not b - a > 2 * dx:
         raise ValueError(f"the stretch [{a:g}, {b:g}] m is too short for an IRI")
     n = int(round((b - a) / dx))
-    grid = a + np.arange(n + 1) * ((b - a) / n)
     step = (b - a) / n
-    smooth = moving_average(_sample(x, z, grid, step), step)
-    ys = smooth
+    grid = a + np.arange(n + 1) * step
+    ys = moving_average(np.interp(grid, x, z), step)  # np.interp clamps: level beyond the ends
     xs = grid[:ys.size]
     lead = min(int(round(IRI_LEAD_IN / step)), ys.size - 1)
     slope0 = (ys[lead] - ys[0]) / (lead * step) if lead > 0 else 0.0
@@ -156,12 +155,6 @@ def iri(x, z, *, segment: float | None = None, dx: float = IRI_DX, start: float 
                 segments.append({"start_m": float(s0), "end_m": float(s1),
                                  "iri_m_per_km": 1000.0 * float(np.mean(rs[sel]))})
     return IRIResult(whole, segments, xs, rs)
-
-
-def _sample(x, z, grid, step):
-    """Elevations of the profile on ``grid``: level beyond the ends (np.interp clamps)."""
-    del step
-    return np.interp(grid, x, z)
 
 
 # ============================================================================ straightedge

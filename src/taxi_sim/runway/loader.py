@@ -20,10 +20,9 @@ from ..units import to_si
 from ..yamlio import Section, item_line, load_yaml
 from .features import superpose
 from .importers import CSV_WHAT, ERD_WHAT, highpass_warning, read_csv, read_erd
-from .profile import Profile
-from .specs import FEATURE_SCHEMAS, FEATURE_TYPES, _Context, _length, _parse_points, _to_length, \
-    _vertex_error, parse_feature
-from .profile import _vertex_problem
+from .profile import Profile, _vertex_problem
+from .specs import (FEATURE_SCHEMAS, FEATURE_TYPES, _Context, _length, _parse_points, _to_length, _vertex_error,
+                    parse_feature)
 from .tracks import SIDE_Y, Runway, Track
 
 

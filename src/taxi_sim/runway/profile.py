@@ -71,7 +71,7 @@ class Profile:
     name : str
         A label for plots and messages.
     measured : bool
-        True for a measured (CSV) profile: :meth:`obstacles` then returns one
+        True for a measured (CSV, ERD) profile: :meth:`obstacles` then returns one
         span over the whole measured stretch.
 
     Attributes
