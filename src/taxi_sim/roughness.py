@@ -1,6 +1,6 @@
 """Roughness indices of a runway profile: the International Roughness Index and the straightedge.
 
-IRI (Sayers, Gillespie and Queiroz, "Guidelines for Conducting and Calibrating
+IRI (Sayers, Gillespie and Paterson, "Guidelines for Conducting and Calibrating
 Road Roughness Measurements", World Bank Technical Paper 46, 1986; ASTM E1926):
 the "golden car" quarter-car model, per unit sprung mass
 
