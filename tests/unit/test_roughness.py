@@ -1,12 +1,15 @@
 """IRI and straightedge against answers known independently of the code.
 
 IRI: for a sinusoidal profile y = A sin(2 pi x / lambda) the golden car (Sayers, Gillespie and
-Queiroz, World Bank Technical Paper 46, 1986, the quarter-car equations of its Appendix; ASTM E1926)
+Paterson, World Bank Technical Paper 46, 1986; ASTM E1926: its quarter-car equations and parameters)
 settles to a steady state; its suspension stroke rate is then a sinusoid of amplitude
 omega |H(omega)| A_s, where H = (Zs - Zu) / Y is the quarter car's frequency response at
 omega = 2 pi V / lambda and A_s = A G is the amplitude after the 250-mm moving average, whose gain
 for k samples spaced dx is the Dirichlet kernel G = |sin(pi k dx / lambda) / (k sin(pi dx / lambda))|.
 The average of |sin| is 2 / pi, so IRI = 1000 (2 / pi) omega |H| A_s / V in m/km.
+
+Straightedge: closed forms of the gap under a straightedge resting on a surface (a chord over a
+convex trough, the depth of a notch narrower than the straightedge, no gap under a crest or a plane).
 """
 
 from __future__ import annotations
