@@ -18,6 +18,13 @@ def short(value) -> str:
     return text if len(text) <= 120 else text[:116] + " ..."
 
 
+def one_line(text: str) -> str:
+    """``text`` with line breaks and other control characters written as escapes: always one line."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text)
+
+
 class TaxiSimError(Exception):
     """Base class of every error taxi-sim raises on purpose."""
 
@@ -54,9 +61,10 @@ class InputError(TaxiSimError):
         if self.file:
             where.append(self.file if self.line is None else f"{self.file}:{self.line}")
         if self.key:
-            where.append(self.key)
+            key = str(self.key)
+            where.append(key if len(key) <= 100 else key[:96] + " ...")
         head = ": ".join(where)
-        return f"{head}: {self.reason}" if head else self.reason
+        return one_line(f"{head}: {self.reason}" if head else self.reason)
 
 
 class SimulationError(TaxiSimError):
