@@ -78,20 +78,10 @@ DPI = 200
 
 # ============================================================================ inputs
 def check_output(path) -> Path:
-    """Check an output figure path: a supported extension and an existing folder."""
-    out = Path(path)
-    ext = out.suffix.lower()
-    if ext not in FORMATS:
-        got = f"extension {out.suffix!r}" if out.suffix else "no extension"
-        raise InputError(f"unsupported output format ({got}); use one of {', '.join(FORMATS)}",
-                         file=str(out), key="--output")
-    if out.is_dir():
-        raise InputError("is a folder; give a file name ending in .png, .pdf or .svg", file=str(out),
-                         key="--output")
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError(f"folder {str(parent)!r} does not exist", file=str(out), key="--output")
-    return out
+    """Check an output figure path (:func:`taxi_sim.outpaths.check_output`, the one output-path check)."""
+    from ..outpaths import check_output as check
+
+    return check(path, kind="figure", option="--output", force=True)
 
 
 def _is_taxi_topic(topic: str) -> bool:
