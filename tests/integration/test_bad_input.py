@@ -77,6 +77,13 @@ BAD_TIRES = {
                                ["carcass_pressure_shift", "negative"]),
     "negative-radius": (tire_text(outside_radius="-27.5 in"), ["outside_radius", "greater than zero"]),
     "zero-radius": (tire_text(outside_radius="0 m"), ["outside_radius", "greater than zero"]),
+    # values that pass the sign checks but mean nothing for a tire (issue 14): the range in the message
+    "radius-of-a-house": (tire_text(outside_radius="10 m"), ["outside_radius", "outside the accepted 0.05 to 2 m"]),
+    "pressure-1e12-psi": (tire_text(inflation_pressure="1e12 psi"),
+                          ["inflation_pressure", "outside the accepted 1000 to 5e+06 Pa"]),
+    "load-1e-300-lbf": (tire_text(bottoming_load="1.0e-300 lbf"), ["bottoming_load", "outside the accepted 1 to 1e+07 N"]),
+    "table-over-1000-rows": (tire_text() + "load_deflection: [" + ", ".join(["[0, 0]"] * 1001) + "]\n",
+                                ["load_deflection", "at most 1,000"]),
     "bt-beyond-radius": (tire_text(bottoming_deflection="28 in", bottomed_deflection="29 in"),
                          ["bottoming_deflection", "outside_radius"]),
     "duplicate-key": (tire_text() + "outside_radius: 27 in\n", ["outside_radius", "twice"]),
