@@ -247,8 +247,8 @@ BAD_TRANSPORT = {
     "parked-beyond-full-stroke": ("    stroke: '20 in'                 # DESIGN range",
                                   "    stroke: '8 in'                 # DESIGN range",
                                   "struts.main-left-1.stroke", ["not less than the full stroke"]),
-    "cg-in-the-wrong-unit": ("    x: '-74.5 ft'                   # 49.7 %", "    x: '-74.5 psi'  # 49.7 %",
-                             "mass.cg.x", ["is a pressure, not a length"]),
+    "root-in-the-wrong-unit": ("    root_x: '-70.5 ft'", "    root_x: '-70.5 psi'",
+                               "structure.wing.root_x", ["is a pressure, not a length"]),
     "duplicate-wheel": ("  nose-right:  ", "  nose-left:   ", "wheels.nose-left", ["two wheels named 'nose-left'"],
                         "y_offset: '-11 in'"),
 }
@@ -457,14 +457,13 @@ def test_bad_scenario_file(capsys, tmp_path, case, command):
 
 
 @pytest.mark.parametrize("command", ["check", "run"])
-@pytest.mark.parametrize("start_x, needle", [("1 m", "before the profile's first vertex"),
-                                              ("2995 m", "past the profile's last vertex")])
-def test_start_position_off_the_profile(capsys, tmp_path, command, start_x, needle):
+@pytest.mark.parametrize("start_x", ["1 m", "2995 m"])
+def test_start_position_off_the_profile_is_level_ground(capsys, tmp_path, command, start_x):
+    """Issue 12.1: beyond the profile's ends the ground is level; a run may start anywhere."""
     inputs = Inputs(tmp_path)
     bad = inputs.edit("scenario", "start_x: 100 m", f"start_x: {start_x}")
     rc, out, err = run_cli(capsys, *inputs.commands(bad)[command])
-    assert_one_line_error(rc, out, err, f"{bad.name}", "start_x: ", needle)
-    no_mcap_left(tmp_path)
+    assert rc == 0, err
 
 
 def test_scenario_lines_are_kept_for_later_checks(tmp_path):

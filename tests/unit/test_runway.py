@@ -307,6 +307,7 @@ def test_csv_matches_points_form(tmp_path, csv_text):
     assert a.csv_paths == (tmp_path / "p.csv",)
 
 
+@pytest.mark.filterwarnings("ignore::taxi_sim.runway.ProfileWarning")  # white noise: no long waves
 def test_large_csv_loads(tmp_path):
     x = np.arange(40000) * 0.05
     z = 0.01 * np.sin(x)
@@ -363,7 +364,7 @@ def test_shipped_file_loads_with_room_around_obstacles(path):
     assert r.name == path.stem and r.title and r.description
     for side in r.profiles:
         spans = side.obstacles()
-        if not spans:
+        if not spans or path.stem == "measured-3track":  # a whole-runway profile has no obstacle at 100 m
             continue
         assert spans[0][0] == pytest.approx(100.0, abs=1e-9)
         if "extent:" in r.source:  # an extent is a plotting hint: it leaves room around the obstacles

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError
+from .common import signals_as_interrupts
 
 
 def register(sub) -> None:
@@ -39,6 +40,8 @@ def register(sub) -> None:
     p.add_argument("--units", choices=("us", "si"), default="us", help="units of the figure (default us)")
     p.add_argument("--title", help="figure title")
     p.add_argument("--force", action="store_true", help="replace an existing file that is not a figure")
+    p.add_argument("--map", metavar="FILE", help="also draw the speed x station heat map of pilot and CG peak "
+                                                "acceleration (from the case records' envelopes) to this figure")
     p.set_defaults(func=cmd_plot_sweep)
 
 
@@ -62,8 +65,16 @@ def cmd_sweep(args) -> int:
     if out.exists() and not out.is_dir():
         raise InputError("is a file; give a folder", file=str(out), key="--out")
     progress = None if args.quiet else _progress(sweep, out)
-    result = run_sweep(sweep, out, workers=workers, scheduler=args.scheduler, keep_mcap=args.keep_mcap,
-                       progress=progress)
+    with signals_as_interrupts() as signals:
+        try:
+            result = run_sweep(sweep, out, workers=workers, scheduler=args.scheduler, keep_mcap=args.keep_mcap,
+                               progress=progress, check=signals.check)
+        except KeyboardInterrupt as exc:
+            done = getattr(exc, "outcome", None)
+            kept = f"{len(done.rows)} of {len(sweep.cases)} cases finished" if done else "the finished cases"
+            print(f"taxi-sim sweep: stopped: {kept} (records in {out / 'cases'}, table in {out / 'results.csv'}); "
+                  f"run the same command again to resume: the finished cases are skipped", file=sys.stderr)
+            raise
     if not args.quiet:
         print(f"taxi-sim sweep: {sweep.name}: {len(sweep.cases)} cases, {result.ran} run now, {result.skipped} "
               f"done before, {result.failed} failed")
@@ -105,7 +116,14 @@ def cmd_plot_sweep(args) -> int:
 
     out = check_output(args.output, kind="figure", inputs=[args.results], force=args.force, option="--output")
     rows = read_results(args.results)
+    heat = check_output(args.map, kind="figure", inputs=[args.results, out], force=args.force, option="--map") \
+        if args.map else None
     sweep_figure(rows, out, units=args.units, title=args.title)
     print(critical_table(rows, units=args.units))
     print(f"wrote {out}")
+    if heat is not None:
+        from ..plots.sweepmap import station_speed_map
+
+        station_speed_map(rows, Path(args.results).parent / "cases", heat, units=args.units)
+        print(f"wrote {heat}")
     return 0
