@@ -66,7 +66,7 @@ def _max_step(value):
 
 
 #: Ranges of the scenario's values [SI] and why (the messages and docs/scenario-format.md say them).
-SPEED_RANGE = (0.1, 150.0)          # m/s: 0.2 kn (a crawl) to 290 kn (past any rotation speed)
+SPEED_RANGE = (0.1, 300.0)          # m/s: 0.2 kn (a crawl) to 580 kn (below the speed of sound)
 START_X_RANGE = (-1.0e5, 1.0e5)     # m: 100 km either way of the runway's datum
 DURATION_RANGE = (1.0e-3, 3600.0)   # s: a millisecond to an hour of taxiing
 ATOL_RANGE = (1.0e-14, 1.0e-3)      # states in m, m/s, rad: round-off of metre-sized states to a millimetre
@@ -93,7 +93,7 @@ SCHEMA = Schema("scenario", (
     Key("aircraft", "path", REQUIRED, "aircraft file (`aircraft/*.yaml`)", check=_input_file("aircraft")),
     Key("runway", "path", REQUIRED, "runway file (`runways/*.yaml`)", check=_input_file("runway")),
     Key("speed", "speed", None, "forward speed, held constant (`'60 kn'`); give it or `motion`", positive=True,
-        range=SPEED_RANGE, why="0.2 kn, a crawl, to 290 kn, past any rotation speed"),
+        range=SPEED_RANGE, why="0.2 kn, a crawl, to 580 kn, below the speed of sound"),
     Key("motion", "any", None, "a speed profile instead of `speed`: constant, takeoff roll or landing roll-out "
         "(see Speed profiles below)"),
     Key("criterion", "any", None, "ride-quality criterion on the pilot station and CG, default `'0.4 g'` (NASA, "

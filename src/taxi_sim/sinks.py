@@ -9,7 +9,7 @@ How :class:`McapSink` writes ``run.mcap``:
    kept: renamed to ``run.recovered-<n>.mcap`` (never truncated), with a note.
 2. The run is written to a unique ``run.mcap.<pid>.<random>.partial`` in the same
    folder, its chunks flushed every ``flush_seconds``, so a killed process loses
-   at most that much (``taxi_sim.read_mcap`` reads an unfinished file).
+   at most that much (``taxi_sim.read_mcap`` reads an incomplete file).
 3. When the run ends the file is finished (``run_status`` says how) and renamed:
    to ``run.mcap`` when it succeeded, when there was no file there, or with
    ``force``; else to ``run.failed.mcap`` / ``run.interrupted.mcap`` beside the
@@ -97,7 +97,7 @@ class McapSink:
             except OSError:
                 continue
             self.recovered.append(kept)
-            notes.append(f"{old.name}, left by a run that was killed, was kept as {kept} (unfinished; "
+            notes.append(f"{old.name}, left by a run that was killed, was kept as {kept} (incomplete; "
                          "taxi-sim plot reads it)")
         return notes
 

@@ -426,8 +426,8 @@ BAD_SCENARIOS = {
     "rtol-with-a-unit": ("output: {rate: 200 Hz}", SOLVER + "{rtol: 1e-6 s}", "solver.rtol",
                          ["expected a number"]),
     # numeric extremes that pass the sign checks (issue 14): refused with the accepted range
-    "speed-1e-9-kn": ("speed: 60 kn", "speed: '1e-9 kn'", "speed", ["'1e-9 kn' is outside the accepted 0.1 to 150 m/s"]),
-    "speed-mach-3": ("speed: 60 kn", "speed: 2000 kn", "speed", ["outside the accepted 0.1 to 150 m/s", "290 kn"]),
+    "speed-1e-9-kn": ("speed: 60 kn", "speed: '1e-9 kn'", "speed", ["'1e-9 kn' is outside the accepted 0.1 to 300 m/s"]),
+    "speed-mach-3": ("speed: 60 kn", "speed: 2000 kn", "speed", ["outside the accepted 0.1 to 300 m/s", "580 kn"]),
     "duration-1e306": ("duration: 0.5 s", "duration: 1e306", "duration",
                        ["is outside the accepted 0.001 to 3600 s", "an hour"]),
     "start-x-1e300": ("start_x: 100 m", "start_x: 1.0e+300 m", "start_x", ["outside the accepted -100000 to 100000 m"]),

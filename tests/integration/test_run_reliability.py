@@ -16,7 +16,7 @@ DATA = ROOT / "tests" / "data"
 RUN = [sys.executable, "-c", "from taxi_sim.cli import main; raise SystemExit(main())", "run"]
 
 
-def long_scenario(tmp_path, duration="60 s"):
+def long_scenario(tmp_path, duration="600 s"):
     text = (DATA / "scenario-flat.yaml").read_text().replace("duration: 0.5 s", f"duration: {duration}")
     text = text.replace("output: {rate: 200 Hz}", "output: {rate: 1000 Hz}")
     text = text.replace("tricycle.yaml", str(DATA / "tricycle.yaml")).replace(
@@ -58,7 +58,7 @@ def test_sigterm_and_sigint_finish_the_file(tmp_path, sig, code, name):
     run = read_mcap(out)
     assert run.status == "interrupted" and name in run.reason
     t = run.times
-    assert 0.1 < t[-1] < 60.0
+    assert 0.1 < t[-1] < 600.0
     assert len(t) == int(round(t[-1] * 1000)) + 1  # every sample up to the interruption
     assert not partials(out) and not Path(str(out) + ".lock").exists()
 
@@ -100,7 +100,7 @@ def test_a_good_run_replaces_the_file_only_when_it_has_finished(tmp_path):
     out = tmp_path / "run.mcap"
     old = b"\x89MCAP0\r\n old"  # starts as an MCAP file does (another kind would need --force)
     out.write_bytes(old)
-    proc = start_and_wait(RUN + [str(long_scenario(tmp_path, "20 s")), "--output", str(out), "--quiet"], out,
+    proc = start_and_wait(RUN + [str(long_scenario(tmp_path, "100 s")), "--output", str(out), "--quiet"], out,
                           min_bytes=50_000)
     assert out.read_bytes() == old  # still the old file while the new one is written
     proc.communicate(timeout=120)

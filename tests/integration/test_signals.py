@@ -24,7 +24,7 @@ DATA = ROOT / "tests" / "data"
 MAGIC = b"\x89MCAP0\r\n"
 
 
-def scenario(folder, *, duration="60 s", rate="1000 Hz", runway=ROOT / "runways" / "flat.yaml",
+def scenario(folder, *, duration="600 s", rate="1000 Hz", runway=ROOT / "runways" / "flat.yaml",
              aircraft=DATA / "tricycle.yaml", start_x="100 m"):
     text = (f"aircraft: {aircraft}\nrunway: {runway}\nspeed: 60 kn\nstart_x: {start_x}\nduration: {duration}\n"
             f"output: {{rate: {rate}}}\n")
@@ -91,9 +91,6 @@ def test_a_signal_stops_a_long_run_within_two_seconds_with_an_interrupted_file(t
     assert not list(tmp_path.glob("*.partial")) and not list(tmp_path.glob("*.lock"))
 
 
-@pytest.mark.xfail(strict=False, reason="needs physics' stepper, which calls progress at least every 0.25 s even "
-                                        "when no output sample is produced; until it is merged the signal is taken "
-                                        "only between output batches")
 def test_a_signal_stops_a_run_whose_integrator_makes_no_progress(tmp_path):
     sc = scenario(tmp_path, aircraft=stalling_aircraft(tmp_path), runway=ROOT / "runways" / "bump-6x3in.yaml",
                   start_x="98 m", rate="1 Hz", duration="10 s")
@@ -119,5 +116,5 @@ def test_a_piped_run_prints_progress_on_stderr_every_few_seconds(tmp_path):
     _, stdout, stderr = stop_and_time(proc, signal.SIGTERM)
     lines = [line for line in stderr.splitlines() if line.startswith("taxi-sim: simulating: t = ")]
     assert len(lines) >= 2, stderr
-    assert "/ 60.000 s" in lines[0] and "wall time" in lines[0]
+    assert "/ 600.000 s" in lines[0] and "wall time" in lines[0]
     assert "\r" not in stderr  # no terminal control characters in a log

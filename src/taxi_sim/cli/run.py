@@ -163,14 +163,16 @@ def _describe(exc: BaseException) -> str:
 
 def _abort(sink, status, reason) -> str:
     """Finish the sink's file as failed/interrupted; the words that say where the run's data is."""
+    failure = None
     try:
         sink.abort(status, reason)
     except BaseException as exc:  # noqa: BLE001 - a full disk may refuse the footer too
-        kept = sink.partial_path if sink.partial_path is not None and sink.partial_path.exists() else None
-        if kept is not None:
-            return (f"the file could not be finished ({_describe(exc) if isinstance(exc, OSError) else exc}); the "
-                    f"data written up to then is in {kept} (unfinished: taxi-sim plot reads it)")
-        return f"the file could not be finished ({exc}) and no file was written"
-    if sink.final_path is not None:
+        failure = exc
+    if sink.final_path is not None and sink.final_path.exists():
         return f"{sink.final_path} holds the run up to then and records why"
-    return "no file was written"
+    kept = sink.partial_path if sink.partial_path is not None and sink.partial_path.exists() else None
+    why = f" ({_describe(failure) if isinstance(failure, OSError) else failure})" if failure is not None else ""
+    if kept is not None:
+        return (f"the file could not be finished{why}; the data written up to then is in {kept} (incomplete: "
+                "taxi-sim plot reads it)")
+    return f"no file was written{why}"
