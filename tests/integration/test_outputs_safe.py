@@ -198,3 +198,27 @@ def test_a_run_after_a_killed_one_keeps_the_killed_runs_data(tmp_path):
     assert recovered.status == "incomplete" and len(recovered.times) > 100
     assert read_mcap(out).status == "ok"
     assert not partials(out)
+
+
+# --------------------------------------------------------------------------
+# a runway CSV's first row is never lost silently (the runway loader decides the header; end to end here)
+# --------------------------------------------------------------------------
+@pytest.mark.parametrize("first", [b"\xef\xbb\xbf0,0.02\n", b"0,0.02\n"], ids=["bom", "plain"])
+def test_a_headerless_csv_keeps_its_first_row(tmp_path, capsys, first):
+    (tmp_path / "p.csv").write_bytes(first + b"10,0\n20,0\n")
+    runway = tmp_path / "r.yaml"
+    runway.write_text("length_unit: m\ncsv: p.csv\n")
+    rc, out, err = run_cli(capsys, "check", runway)
+    assert rc == 0 and "ok (runway)" in out, err
+    from taxi_sim.runway import load_runway
+
+    profile = load_runway(runway).profile_for(0.0)
+    assert profile.elevation([0.0])[0] == pytest.approx(0.02)  # the first row is a vertex, not a header
+
+
+def test_a_typo_in_a_headerless_first_row_is_an_error_not_a_header(tmp_path, capsys):
+    (tmp_path / "p.csv").write_text("0x64,0\n10,0\n20,0\n")
+    runway = tmp_path / "r.yaml"
+    runway.write_text("length_unit: m\ncsv: p.csv\n")
+    rc, out, err = run_cli(capsys, "check", runway)
+    assert_one_line_error(rc, out, err, "p.csv:1", "'0x64,0'")
