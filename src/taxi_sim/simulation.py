@@ -174,6 +174,8 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     max_step, length = step_bound(model, tr, duration)
     if scenario.max_step is not None:
         max_step = min(max_step, scenario.max_step)
+    # at most MAX_SAMPLES_PER_STEP output samples inside one step: the sample buffer stays small
+    max_step = min(max_step, MAX_SAMPLES_PER_STEP / scenario.output_rate, max(duration, 1e-6))
     crit = criterion_g if criterion_g is not None else getattr(scenario, "criterion", None) or CRITERION_G
     topics = topic_fields(model)
     metadata = run_metadata(scenario, model, tr, max_step, length)
@@ -255,6 +257,9 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     return result
 
 
+#: Most output samples the dense output writes inside one step (bounds the step at very high rates).
+MAX_SAMPLES_PER_STEP = 4096
+
 #: Longest wall time [s] between two calls of ``progress`` while the integrator runs.
 PROGRESS_INTERVAL = 0.25
 
@@ -328,7 +333,7 @@ class CompiledStepper:
         t0 = np.zeros(1)
         Y0 = self.y[None, :].copy()
         yield t0, Y0, self.c.evaluate(self.P, t0, Y0), trace0
-        per_step = int(min(np.ceil(self.max_step * self.rate), 1e6)) + 2
+        per_step = int(np.ceil(self.max_step * self.rate)) + 2
         Y = np.empty((self.CHUNK_SAMPLES + per_step, len(self.y)))
         T = np.empty(len(Y))
         k, status, t = 1.0, d.MORE, 0.0

@@ -51,9 +51,9 @@ SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
 #: Interior points of each step at which the tracked quantities are evaluated (fractions of the step).
 PEAK_THETA = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
 #: A step below this fraction of the step bound counts as collapsed ...
-COLLAPSED_STEP_FRACTION = 1e-7
+COLLAPSED_STEP_FRACTION = 1e-4
 #: ... and this many collapsed steps in a row stop the run (status -3).
-COLLAPSED_STEPS = 2000
+COLLAPSED_STEPS = 5000
 
 # Entries of the counts array (int64): steps, evaluations, rejected steps, tire calls of the
 # integration, peak evaluations, tire calls of the peak search, collapsed steps in a row.
