@@ -218,11 +218,32 @@ def describe(topic: str, field: str) -> tuple[str, str]:
     return (sig.unit, sig.description) if sig else ("", "")
 
 
+#: How a template placeholder is shown in the README table.
+_SHOWN = {"{strut}": "<name>", "{wheel}": "<name>", "{station}": "<station>", "{mode}": "<mode>"}
+
+
+def _shown(text: str) -> str:
+    for ph, shown in _SHOWN.items():
+        text = text.replace(ph, shown)
+    return text
+
+
 def markdown_table() -> str:
-    """The README / Foxglove topic table (Markdown), generated from the signal table."""
-    lines = ["| topic | field | type | unit | description |", "|---|---|---|---|---|"]
+    """The README / Foxglove topic table (Markdown): one row per topic with its fields, in table order."""
+    rows: dict = {}
     for sig in SIGNALS:
-        lines.append(f"| `{sig.topic}` | `{sig.name}` | {sig.type} | {sig.unit or '-'} | {sig.description} |")
+        rows.setdefault(_shown(sig.topic), []).append(f"`{_shown(sig.name)}`")
+    lines = ["| topic | fields (SI; names carry the unit) |", "| --- | --- |"]
+    lines += [f"| `{topic}` | {', '.join(fields)} |" for topic, fields in rows.items()]
+    return "\n".join(lines)
+
+
+def markdown_fields() -> str:
+    """Every field with type, unit, description and source (Markdown), for the docs."""
+    lines = ["| topic | field | type | unit | description | from |", "| --- | --- | --- | --- | --- | --- |"]
+    for sig in SIGNALS:
+        lines.append(f"| `{_shown(sig.topic)}` | `{_shown(sig.name)}` | {sig.type} | {sig.unit or '-'} | "
+                     f"{sig.description} | {sig.source} |")
     return "\n".join(lines)
 
 
@@ -231,5 +252,5 @@ def peak_signals():
     return [s for s in SIGNALS if s.peaks]
 
 
-__all__ = ["Signal", "SIGNALS", "topic_fields", "describe", "lookup", "markdown_table", "expand", "ident",
+__all__ = ["Signal", "SIGNALS", "topic_fields", "describe", "lookup", "markdown_table", "markdown_fields", "expand", "ident",
            "peak_signals"]

@@ -213,10 +213,27 @@ def test_convergence_as_tolerances_tighten():
     assert e6 < 1e-3
 
 
-def test_step_bound_covers_shortest_feature():
-    model = build_model(TRICYCLE_BUMP)
+def test_step_bound_covers_shortest_feature(tmp_path):
+    """With the bound, a feature shorter than the footprint is not jumped over.
+
+    A 4-cm x 2-cm spike at a loose tolerance: the error control alone takes
+    long steps on the flat and loses about a fifth of the load increment;
+    with the bound the increment agrees with an independent run at a tenth
+    of the step.
+    """
     from taxi_sim.simulation import step_bound
 
+    model = build_model(TRICYCLE_BUMP)
     h, length = step_bound(model, trim(model), TRICYCLE_BUMP.duration)
-    assert length == pytest.approx(6 * 0.0254)  # the 6-in bump top
-    assert h * model.speed <= length + 1e-12
+    assert length == pytest.approx(6 * 0.0254)  # the 6-in bump top controls
+    rw = tmp_path / "spike.yaml"
+    rw.write_text("points: [[0, 0], [120, 0], [120.02, 0.02], [120.04, 0], [500, 0]]\n")
+    sc = TRICYCLE_BUMP.with_(runway=rw, rtol=1e-2, atol=1e-4, start_x=60.0, duration=3.0)
+    bounded = simulate(sc)
+    h = bounded.stats["max_step_s"]
+    tiny = simulate(sc.with_(max_step=h / 10))
+    static = bounded.trim.tire_vertical[bounded.model.wheel_strut == 0].sum()
+    got = bounded.peaks["struts"]["nose"]["max_vertical_N"] - static
+    ref = tiny.peaks["struts"]["nose"]["max_vertical_N"] - static
+    assert ref > 0.02 * static  # the spike does load the nose gear
+    assert got == pytest.approx(ref, rel=0.02)
