@@ -237,3 +237,26 @@ def test_step_bound_covers_shortest_feature(tmp_path):
     ref = tiny.peaks["struts"]["nose"]["max_vertical_N"] - static
     assert ref > 0.02 * static  # the spike does load the nose gear
     assert got == pytest.approx(ref, rel=0.02)
+
+def test_modal_aerodynamic_damping_follows_the_speed():
+    """zeta(V) = zeta + c V / (2 M omega) (docs/aircraft-model.md, A8): the logarithmic decrement of a
+    decoupled mode, delta = 2 pi zeta / sqrt(1 - zeta^2) (free decay of a damped oscillator)."""
+    import dataclasses
+
+    base = build_model(TRICYCLE_FLAT, "pneumatic")
+    m0 = base.aircraft.modes[0]
+    c = 0.03 * 2 * m0.generalized_mass * 2 * np.pi * m0.frequency / base.speed  # adds 0.03 at this speed
+    ac = dataclasses.replace(base.aircraft, modes=(dataclasses.replace(m0, aero_damping_per_speed=c),)
+                             + tuple(base.aircraft.modes[1:]))
+    model = build_model(TRICYCLE_FLAT, "pneumatic", aircraft=ac)
+    model.T[:, 3:] = 0.0
+    model.modal_static_force[:] = 0.0
+    tr = trim(model)
+    y0 = np.concatenate([tr.position, np.zeros(model.n)])
+    y0[3] = 0.01
+    t, Y = _free_response(model, y0, 2.0, n=20001)
+    q = Y[:, 3]
+    k = np.flatnonzero((q[1:-1] > q[:-2]) & (q[1:-1] > q[2:])) + 1
+    delta = np.log(q[k[0]] / q[k[1]])
+    zeta = delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
+    assert zeta == pytest.approx(m0.damping_ratio + 0.03, rel=2e-3)
