@@ -109,7 +109,7 @@ def build_model(scenario: Scenario, tire_model: str | None = None, aircraft: Air
     A run may start and end anywhere: beyond the profile's first and last
     vertex the ground is level at the end vertex's elevation.
     """
-    from .scenario import check_start_conditions
+    from .startcheck import check_start_conditions
 
     aircraft = aircraft or load_aircraft(scenario.aircraft)
     runway = runway or load_runway(scenario.runway)

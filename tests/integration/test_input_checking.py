@@ -26,8 +26,8 @@ from clitools import assert_one_line_error, run_cli  # noqa: E402
 from taxi_sim.errors import InputError
 from taxi_sim.model import AircraftModel
 from taxi_sim.runway import load_runway
-from taxi_sim.scenario import (MAX_OUTPUT_RATE, MAX_SAMPLES, check_output_rate, check_start_conditions,
-                               load_scenario)
+from taxi_sim.scenario import MAX_OUTPUT_RATE, MAX_SAMPLES, check_output_rate, load_scenario
+from taxi_sim.startcheck import check_start_conditions
 from taxi_sim.simulation import build_model
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -247,8 +247,8 @@ BAD_TRANSPORT = {
     "parked-beyond-full-stroke": ("    stroke: '20 in'                 # DESIGN range",
                                   "    stroke: '8 in'                 # DESIGN range",
                                   "struts.main-left-1.stroke", ["not less than the full stroke"]),
-    "cg-in-the-wrong-unit": ("    x: '-74.5 ft'                   # 49.7 %", "    x: '-74.5 psi'  # 49.7 %",
-                             "mass.cg.x", ["is a pressure, not a length"]),
+    "root-in-the-wrong-unit": ("    root_x: '-70.5 ft'", "    root_x: '-70.5 psi'",
+                               "structure.wing.root_x", ["is a pressure, not a length"]),
     "duplicate-wheel": ("  nose-right:  ", "  nose-left:   ", "wheels.nose-left", ["two wheels named 'nose-left'"],
                         "y_offset: '-11 in'"),
 }
@@ -430,9 +430,9 @@ BAD_SCENARIOS = {
     "output-path-a-folder": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: .}", "output.path",
                              ["is a folder", "MCAP file name"]),
     "output-path-not-mcap": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: run.csv}", "output.path",
-                             ["does not end in .mcap", "'out/run.mcap'"]),
+                             ["extension '.csv'", "ending in .mcap"]),
     "output-path-under-a-file": ("output: {rate: 200 Hz}", "output: {rate: 200 Hz, path: runway.yaml/x.mcap}",
-                                 "output.path", ["is a file", "cannot be created"]),
+                                 "output.path", ["is a file", "not a folder"]),
 }
 
 
