@@ -203,9 +203,9 @@ def print_struts(d):
         print("    servicing: isothermal")
         print(f"    polytropic_exponent: {o.polytropic_exponent}")
         print(f"    hydraulic_area: '{o.hydraulic_area / IN ** 2:g} in^2'")
-        print("    metering_pin:   # [stroke, orifice area]")
-        for x, a, _ in o.metering_pin:
-            print(f"      - ['{x / IN:.1f} in', '{a / IN ** 2:.3f} in^2']")
+        rows = [f"['{x / IN:.3g} in', '{a / IN ** 2:.3f} in^2']" for x, a, _ in o.metering_pin]
+        lines = [", ".join(rows[i:i + 3]) for i in range(0, len(rows), 3)]
+        print("    metering_pin: [" + ",\n                   ".join(lines) + "]")
         print(f"    rebound_orifice_area: '{o.rebound_orifice_area / IN ** 2:.3f} in^2'")
         print(f"    discharge_coefficient: {o.discharge_coefficient}")
         print("    oil_density: '850 kg/m^3'")
@@ -371,6 +371,24 @@ def check(path: Path) -> int:
             per_b = per + W * BRAKING_DECEL * ac.cg_height / wheelbase / len(wheels)
             r.check(f"nose tire deflection / Bt, braking at {BRAKING_DECEL:g} g", t.deflection(per_b) / t.Bt, 0.0,
                     0.8, "{:.2f}", "estimate: no bottoming under braking")
+
+    r.head("The file against the design (sizing_400k.py: --print-structure / --print-struts regenerate it)")
+    d = design()
+    st_d = d["stick"]
+    dev_m = max(np.max(np.abs(sm.stick.fuselage_mass - st_d.fuselage_mass)), np.max(np.abs(sm.stick.wing_mass
+                                                                                            - st_d.wing_mass)))
+    r.check("node masses, largest |file - design| (lb)", dev_m / LB, 0.0, 0.5, "{:.2f}", "rounded to 1 lb")
+    dev_ei = max(np.max(np.abs(sm.stick.fuselage_ei / st_d.fuselage_ei - 1)),
+                 np.max(np.abs(sm.stick.wing_ei / st_d.wing_ei - 1)))
+    r.check("EI, largest relative |file - design|", dev_ei, 0.0, 1e-3, "{:.1e}", "4 significant digits")
+    for s in ac.struts:
+        o, od = s.oleo, d["struts"][s.name].oleo
+        pin = max(abs(a[1] - b[1]) for a, b in zip(o.metering_pin, od.metering_pin)) / IN ** 2
+        same = all(math.isclose(getattr(o, k), getattr(od, k), rel_tol=1e-9) for k in
+                   ("stroke", "piston_area", "air_volume_extended", "air_pressure_extended", "seal_friction",
+                    "rebound_orifice_area", "bearing_spacing_extended", "axle_below_bearing_extended"))
+        r.check(f"{s.name}: metering pin, largest |file - design| (in^2); other values equal",
+                pin + (0 if same else 1), 0.0, 0.0005, "{:.4f}", "rounded to 0.001 in^2")
 
     r.head("Aerodynamics")
     aero = ac.aero

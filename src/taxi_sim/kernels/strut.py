@@ -9,8 +9,8 @@ numbers (S1-S6) are those of docs/aircraft-model.md, "Oleo strut".
   F_a = A_a [p_ref (V_ref / (V0 - A_a s))^n - p_atm],  V_ref = V0 - A_a s_ref.
   With s_ref = 0 and p_ref = p0 this is the law referenced to full extension.
 - Orifice damping (S2): F_h = k(s) s'|s'|, k = rho A_h^3 / (2 (C_d A_n(s))^2);
-  A_n(s) from a metering-pin table (piecewise linear in stroke, held beyond
-  its ends), separate compression and rebound tables.
+  the orifice area A_n(s) from a metering-pin table (area piecewise linear in
+  stroke, held beyond its ends), separate compression and rebound tables.
 - Friction (S3): (F_seal + mu_b N) tanh(s'/v_f), with N the bearing normal
   load from the drag load F_d at the axle: lower bearing F_d (L + b)/b, upper
   F_d L/b, so N = |F_d| (1 + 2 L/b), L = L0 - s (axle below the lower bearing),
@@ -38,10 +38,10 @@ MIN_BEARING_SPACING = 1e-3
 
 # Rows of the per-strut parameter array SP (rows x n_struts).
 (STROKE, AREA, V0, P_REF, S_REF, EXPONENT, P_ATM, MAX_AIR, K_STOP, C_STOP, SEAL, MU_BEARING,
- BEARING_SPACING, AXLE_BELOW_BEARING, N_PIN) = range(15)
-N_PARAMS = 15
-# Rows of the metering-pin array PIN (n_struts x 3 x n_points).
-PIN_STROKE, PIN_K_COMPRESSION, PIN_K_REBOUND = range(3)
+ BEARING_SPACING, AXLE_BELOW_BEARING, N_PIN, OIL_AH3, DISCHARGE) = range(17)
+N_PARAMS = 17
+# Rows of the metering-pin array PIN (n_struts x 3 x n_points): stroke [m], orifice areas [m^2].
+PIN_STROKE, PIN_AREA_COMPRESSION, PIN_AREA_REBOUND = range(3)
 # Entries of the output vector filled by strut_force.
 TOTAL, AIR, HYDRAULIC, FRICTION, STOP = range(5)
 N_OUT = 5
@@ -93,9 +93,9 @@ def strut_force(i, s, sd, drag, SP, PIN, damping, out):
     fric = 0.0
     if damping:
         n = int(SP[N_PIN, i])
-        row = PIN_K_COMPRESSION if sd >= 0.0 else PIN_K_REBOUND
-        k = _table(PIN[i, PIN_STROKE], PIN[i, row], n, s)
-        hyd = k * sd * abs(sd)
+        row = PIN_AREA_COMPRESSION if sd >= 0.0 else PIN_AREA_REBOUND
+        a = _table(PIN[i, PIN_STROKE], PIN[i, row], n, s)
+        hyd = SP[OIL_AH3, i] / (2.0 * (SP[DISCHARGE, i] * a) ** 2) * sd * abs(sd)
         normal = 0.0
         if SP[MU_BEARING, i] > 0.0:
             b = max(SP[BEARING_SPACING, i] + s, MIN_BEARING_SPACING)
@@ -158,16 +158,18 @@ def pack_struts(struts, static_force):
             xs = np.zeros(1)
             a_c = np.array([o.orifice_area])
             a_r = np.array([o.rebound_orifice_area or o.orifice_area])
-        k = lambda a: hydraulic_coefficient(o.oil_density, o.hydraulic_area, o.discharge_coefficient, a)  # noqa: E731
-        tables.append((xs, k(a_c), k(a_r)))
+        tables.append((xs, a_c, a_r))
     n_max = max(len(t[0]) for t in tables)
     PIN = np.zeros((ns, 3, n_max))
     SP = np.zeros((N_PARAMS, ns))
-    for i, (st, (xs, kc, kr)) in enumerate(zip(struts, tables)):
+    for i, (st, (xs, ac, ar)) in enumerate(zip(struts, tables)):
         o = st.oleo
         n = len(xs)
-        PIN[i, PIN_STROKE, :n], PIN[i, PIN_K_COMPRESSION, :n], PIN[i, PIN_K_REBOUND, :n] = xs, kc, kr
+        PIN[i, PIN_STROKE, :n], PIN[i, PIN_AREA_COMPRESSION, :n], PIN[i, PIN_AREA_REBOUND, :n] = xs, ac, ar
+        PIN[i, PIN_AREA_COMPRESSION:, n:] = 1.0      # unused columns: finite areas
         SP[N_PIN, i] = n
+        SP[OIL_AH3, i] = o.oil_density * o.hydraulic_area ** 3     # k = rho A_h^3 / (2 (C_d A_n)^2), S2
+        SP[DISCHARGE, i] = o.discharge_coefficient
         p0 = o.air_pressure_extended + o.atmospheric_pressure
         SP[STROKE, i], SP[AREA, i], SP[V0, i] = o.stroke, o.piston_area, o.air_volume_extended
         SP[EXPONENT, i], SP[P_ATM, i] = o.polytropic_exponent, o.atmospheric_pressure

@@ -1,0 +1,95 @@
+"""The strut force law (taxi_sim.kernels.strut), against its equations S1-S4 written out here."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from taxi_sim.aircraft import Oleo, Strut
+from taxi_sim.kernels import strut as K
+
+IN, LBF, PSI = 0.0254, 4.4482216152605, 6894.757293168361
+P_ATM = 101325.0
+
+OLEO = Oleo(stroke=20 * IN, piston_area=35 * IN ** 2, air_volume_extended=765 * IN ** 3,
+            air_pressure_extended=490 * PSI, polytropic_exponent=1.3, hydraulic_area=35 * IN ** 2,
+            orifice_area=0.23 * IN ** 2, rebound_orifice_area=0.14 * IN ** 2, seal_friction=1200 * LBF)
+STATIC = 60000 * LBF
+
+
+def force(oleo, s, sd, drag=0.0, static=STATIC, damping=True, mu=800.0):
+    SP, PIN = K.pack_struts([Strut("s", 0.0, 0.0, mu, oleo)], [static])
+    out = np.empty(K.N_OUT)
+    K.strut_force(0, s, sd, drag, SP, PIN, damping, out)
+    return out
+
+
+def orifice(oleo, area, sd):
+    return oleo.oil_density * oleo.hydraulic_area ** 3 / (2 * (oleo.discharge_coefficient * area) ** 2) * sd * abs(sd)
+
+
+@pytest.mark.parametrize("s, sd", [(0.05, 0.3), (0.3, -0.7), (0.45, 1.5), (0.2, 0.0), (0.1, -0.02)])
+def test_defaults_are_the_extended_polytropic_law(s, sd):
+    """S1 with s_ref = 0, S2 with one orifice each way, S3 seal only (the 0.1 law)."""
+    o = OLEO
+    p0 = o.air_pressure_extended + P_ATM
+    air = o.piston_area * (p0 * (o.air_volume_extended / (o.air_volume_extended - o.piston_area * s)) ** 1.3 - P_ATM)
+    hyd = orifice(o, o.orifice_area if sd >= 0 else o.rebound_orifice_area, sd)
+    fric = o.seal_friction * math.tanh(sd / K.FRICTION_VELOCITY)
+    out = force(o, s, sd)
+    assert out[K.AIR] == pytest.approx(air, rel=1e-14)
+    assert out[K.HYDRAULIC] == pytest.approx(hyd, rel=1e-14, abs=1e-9)
+    assert out[K.FRICTION] == pytest.approx(fric, rel=1e-14, abs=1e-9)
+    assert out[K.TOTAL] == pytest.approx(air + hyd + fric, rel=1e-13)
+    assert float(o.air_force(s)) == pytest.approx(air, rel=1e-14)
+
+
+def test_isothermal_servicing_carries_the_static_load_at_the_boyle_stroke():
+    o = replace(OLEO, servicing="isothermal")
+    s_static = o.stroke_at_air_force(STATIC)
+    p0 = o.air_pressure_extended + P_ATM
+    p = STATIC / o.piston_area + P_ATM
+    assert p0 * o.air_volume_extended == pytest.approx(p * (o.air_volume_extended - o.piston_area * s_static))
+    assert force(o, s_static, 0.0)[K.AIR] == pytest.approx(STATIC, rel=1e-12)
+    # polytropic in motion from there: dF/ds = n p A^2 / V at the static state
+    h = 1e-6
+    slope = (force(o, s_static + h, 0.0)[K.AIR] - force(o, s_static - h, 0.0)[K.AIR]) / (2 * h)
+    v = o.air_volume_extended - o.piston_area * s_static
+    assert slope == pytest.approx(1.3 * p * o.piston_area ** 2 / v, rel=1e-6)
+    # the extended law would need a smaller stroke for the same load (n > 1 is stiffer from full extension)
+    assert OLEO.stroke_at_air_force(STATIC) < s_static
+
+
+def test_metering_pin_area_is_linear_in_stroke_and_held_beyond_the_ends():
+    pin = ((0.0, 0.7 * IN ** 2, None), (0.2, 0.4 * IN ** 2, 0.1 * IN ** 2), (0.4, 0.2 * IN ** 2, None))
+    o = replace(OLEO, metering_pin=pin, rebound_orifice_area=0.15 * IN ** 2)
+    for s, area in ((0.1, 0.55 * IN ** 2), (0.3, 0.3 * IN ** 2), (-0.01, 0.7 * IN ** 2), (0.45, 0.2 * IN ** 2)):
+        assert force(o, s, 0.8)[K.HYDRAULIC] == pytest.approx(orifice(o, area, 0.8), rel=1e-12)
+    # rebound: a row's own third value, else rebound_orifice_area, linear between
+    assert force(o, 0.2, -0.5)[K.HYDRAULIC] == pytest.approx(orifice(o, 0.1 * IN ** 2, -0.5), rel=1e-12)
+    assert force(o, 0.1, -0.5)[K.HYDRAULIC] == pytest.approx(orifice(o, 0.125 * IN ** 2, -0.5), rel=1e-12)
+
+
+def test_bearing_friction_from_the_drag_load():
+    """S3: (F_seal + mu |F_d| (1 + 2 L / b)) tanh(s'/v_f), L = L0 - s, b = b0 + s (Currey Sec. 5.3)."""
+    o = replace(OLEO, bearing_friction_coefficient=0.1, bearing_spacing_extended=20 * IN,
+                axle_below_bearing_extended=30 * IN)
+    s, sd, drag = 0.25, 0.03, -40000.0
+    lever, b = 30 * IN - s, 20 * IN + s
+    want = (o.seal_friction + 0.1 * 40000.0 * (1 + 2 * lever / b)) * math.tanh(sd / K.FRICTION_VELOCITY)
+    assert force(o, s, sd, drag)[K.FRICTION] == pytest.approx(want, rel=1e-13)
+    assert force(o, s, sd, 0.0)[K.FRICTION] == pytest.approx(o.seal_friction * math.tanh(sd / K.FRICTION_VELOCITY))
+
+
+def test_stops_and_no_damping():
+    o = OLEO
+    SP, _ = K.pack_struts([Strut("s", 0.0, 0.0, 800.0, o)], [STATIC])
+    k = SP[K.K_STOP, 0]
+    assert k == pytest.approx(50 * STATIC / o.stroke)
+    assert force(o, -0.01, 0.0)[K.STOP] == pytest.approx(-0.01 * k)
+    assert force(o, o.stroke + 0.01, 0.0)[K.STOP] == pytest.approx(0.01 * k)
+    out = force(o, 0.3, 1.0, damping=False)
+    assert out[K.HYDRAULIC] == 0.0 and out[K.FRICTION] == 0.0 and out[K.TOTAL] == out[K.AIR]
