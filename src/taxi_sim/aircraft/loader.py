@@ -231,7 +231,7 @@ def _check_parked(ac: Aircraft, mass_sec, strut_sections, wheel_sections, struct
     The same conditions as :meth:`taxi_sim.model.AircraftModel.rig`, checked here so that the
     messages carry the YAML line and ``taxi-sim check`` finds them in an aircraft file alone.
     """
-    weight_key = "gross_weight" if "gross_weight" in mass_sec else "mass"
+    weight_key = None if structured else ("gross_weight" if "gross_weight" in mass_sec else "mass")
     unsprung = sum(s.unsprung_mass for s in ac.struts)
     if not ac.sprung_mass > 0:
         raise mass_sec.error(weight_key, f"the gross weight {_lbf(ac.weight)} does not exceed the struts' unsprung "
