@@ -80,3 +80,16 @@ def test_every_default_strut_absorbs_the_limit_landing(capsys):
         assert 0.75 <= rep["stroke_efficiency"] <= 0.90, st.name
         assert rep["stroke_used_m"] < rep["stroke_m"], st.name
         assert abs(rep["energy_error"]) < 0.01, st.name
+
+
+def test_energy_error_measures_the_integration():
+    """The balance is not an identity: a coarse integration shows an error the fine one does not."""
+    m, k, c, v = 5000.0, 2.0e6, 2 * 0.3 * math.sqrt(2.0e6 * 5000.0), 3.048
+
+    def strut(s, sd):     # a hardening spring, so that no low-order method is exact
+        return k * s * (1 + 30 * s * s) + c * sd, k * s * (1 + 30 * s * s)
+
+    fine = drop(m, 100.0, strut, None, v, lift=m * 9.80665, stroke=1.0)
+    coarse = drop(m, 100.0, strut, None, v, lift=m * 9.80665, stroke=1.0, rtol=1e-2, max_step=0.05)
+    assert abs(fine.energy_error) < 1e-9
+    assert abs(coarse.energy_error) > 100 * abs(fine.energy_error)
