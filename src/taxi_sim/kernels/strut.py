@@ -123,19 +123,6 @@ def strut_force_many(i, s, sd, drag, SP, PIN, damping, out):
             out[k, b] = tmp[k]
 
 
-def hydraulic_coefficient(oil_density, hydraulic_area, discharge_coefficient, orifice_area):
-    """k = rho A_h^3 / (2 (C_d A_n)^2) [N s^2/m^2] (S2)."""
-    a = np.asarray(orifice_area, dtype=float)
-    return oil_density * hydraulic_area ** 3 / (2.0 * (discharge_coefficient * a) ** 2)
-
-
-def isothermal_static_stroke(oleo, static_force: float) -> float:
-    """Stroke at which the isothermally serviced air spring carries ``static_force`` [N] (p V = const)."""
-    p0 = oleo.air_pressure_extended + oleo.atmospheric_pressure
-    p = static_force / oleo.piston_area + oleo.atmospheric_pressure
-    return float(oleo.air_volume_extended / oleo.piston_area * (1.0 - p0 / p))
-
-
 def pack_struts(struts, static_force):
     """Per-strut parameters (SP, PIN) of ``struts`` (aircraft.Strut), built once per model.
 
@@ -175,7 +162,7 @@ def pack_struts(struts, static_force):
         SP[EXPONENT, i], SP[P_ATM, i] = o.polytropic_exponent, o.atmospheric_pressure
         SP[MAX_AIR, i] = MAX_AIR_FRACTION * o.air_volume_extended / o.piston_area
         if getattr(o, "servicing", "extended") == "isothermal":
-            s_ref = isothermal_static_stroke(o, static_force[i])
+            s_ref = o.stroke_at_air_force(static_force[i])     # p V = const from full extension
             SP[S_REF, i] = s_ref
             SP[P_REF, i] = p0 * o.air_volume_extended / (o.air_volume_extended - o.piston_area * s_ref)
         else:
