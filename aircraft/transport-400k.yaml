@@ -152,9 +152,11 @@ structure:
 #   pressure 3.5 (Currey ~4); polytropic n = 1.3 in motion (DESIGN 1.1-1.4).
 # - metering pin: the orifice area against stroke for a flat strut force over 70 % of the stroke in
 #   the 10 ft/s drop at the design landing weight with lift = weight (the nose pin: force rising
-#   50 % across the stroke, a straight taper); the target force found by drop tests through the
-#   run's strut and tire kernels.  taxi-sim drop-test: stroke efficiency 0.84 (nose), 0.86-0.88
-#   (mains), load factor 1.38-1.42, 68-70 % of the stroke; at the gross weight 0.75-0.81, 74-77 % of
+#   50 % across the stroke, a straight taper); from 70 % of the stroke on, where the struts sit
+#   parked and taxi, at least the taxi orifice whose damping at 1 m/s equals the parked oleo load
+#   (0.23 in^2 mains, 0.13 in^2 nose); the target force found by drop tests through the
+#   run's strut and tire kernels.  taxi-sim drop-test: stroke efficiency 0.84 (nose), 0.86-0.87
+#   (mains), load factor 1.38-1.43, 67-70 % of the stroke; at the gross weight 0.75-0.80, 74-77 % of
 #   the stroke, still no bottoming.
 # - rebound orifice 0.5 x the pin area at the static position (rebound damping 4x compression).
 # - seal friction 2 % of the parked oleo load (DESIGN 1-3 %); bearing friction mu 0.1 on the
@@ -173,11 +175,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3        # between isothermal 1.0 and adiabatic 1.4; common in oleo models
     hydraulic_area: '19 in^2'       # A_h: single-chamber strut, oil displaced by the piston
-    metering_pin: [['0 in', '0.530 in^2'], ['2.2 in', '0.470 in^2'], ['4.4 in', '0.414 in^2'],
-                   ['6.6 in', '0.360 in^2'], ['8.8 in', '0.305 in^2'], ['11 in', '0.246 in^2'],
-                   ['13.2 in', '0.168 in^2'], ['15.4 in', '0.134 in^2'], ['17.6 in', '0.134 in^2'],
-                   ['19.8 in', '0.134 in^2'], ['22 in', '0.134 in^2']]
-    rebound_orifice_area: '0.067 in^2'
+    metering_pin: [['0 in', '0.529 in^2'], ['2.2 in', '0.469 in^2'], ['4.4 in', '0.413 in^2'],
+                   ['6.6 in', '0.359 in^2'], ['8.8 in', '0.305 in^2'], ['11 in', '0.245 in^2'],
+                   ['13.2 in', '0.167 in^2'], ['15.4 in', '0.133 in^2'], ['17.6 in', '0.133 in^2'],
+                   ['19.8 in', '0.133 in^2'], ['22 in', '0.133 in^2']]
+    rebound_orifice_area: '0.066 in^2'
     discharge_coefficient: 0.9      # sharp-edged orifice with a short bore, estimate
     oil_density: '850 kg/m^3'       # MIL-PRF-5606 hydraulic oil
     seal_friction: '640 lbf'        # 2 % of the parked oleo load
@@ -198,11 +200,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3        # as the nose strut
     hydraulic_area: '35 in^2'
-    metering_pin: [['0 in', '0.729 in^2'], ['2 in', '0.680 in^2'], ['4 in', '0.627 in^2'],
-                   ['6 in', '0.567 in^2'], ['8 in', '0.497 in^2'], ['10 in', '0.407 in^2'],
-                   ['12 in', '0.260 in^2'], ['14 in', '0.174 in^2'], ['16 in', '0.174 in^2'],
-                   ['18 in', '0.174 in^2'], ['20 in', '0.174 in^2']]
-    rebound_orifice_area: '0.087 in^2'
+    metering_pin: [['0 in', '0.723 in^2'], ['2 in', '0.674 in^2'], ['4 in', '0.620 in^2'],
+                   ['6 in', '0.559 in^2'], ['8 in', '0.487 in^2'], ['10 in', '0.395 in^2'],
+                   ['12 in', '0.237 in^2'], ['14 in', '0.230 in^2'], ['16 in', '0.230 in^2'],
+                   ['18 in', '0.230 in^2'], ['20 in', '0.230 in^2']]
+    rebound_orifice_area: '0.115 in^2'
     discharge_coefficient: 0.9
     oil_density: '850 kg/m^3'
     seal_friction: '1230 lbf'
@@ -220,11 +222,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3
     hydraulic_area: '35 in^2'
-    metering_pin: [['0 in', '0.729 in^2'], ['2 in', '0.680 in^2'], ['4 in', '0.627 in^2'],
-                   ['6 in', '0.567 in^2'], ['8 in', '0.497 in^2'], ['10 in', '0.407 in^2'],
-                   ['12 in', '0.260 in^2'], ['14 in', '0.174 in^2'], ['16 in', '0.174 in^2'],
-                   ['18 in', '0.174 in^2'], ['20 in', '0.174 in^2']]
-    rebound_orifice_area: '0.087 in^2'
+    metering_pin: [['0 in', '0.723 in^2'], ['2 in', '0.674 in^2'], ['4 in', '0.620 in^2'],
+                   ['6 in', '0.559 in^2'], ['8 in', '0.487 in^2'], ['10 in', '0.395 in^2'],
+                   ['12 in', '0.237 in^2'], ['14 in', '0.230 in^2'], ['16 in', '0.230 in^2'],
+                   ['18 in', '0.230 in^2'], ['20 in', '0.230 in^2']]
+    rebound_orifice_area: '0.115 in^2'
     discharge_coefficient: 0.9
     oil_density: '850 kg/m^3'
     seal_friction: '1230 lbf'
@@ -242,11 +244,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3
     hydraulic_area: '35 in^2'
-    metering_pin: [['0 in', '0.729 in^2'], ['2 in', '0.680 in^2'], ['4 in', '0.627 in^2'],
-                   ['6 in', '0.567 in^2'], ['8 in', '0.497 in^2'], ['10 in', '0.407 in^2'],
-                   ['12 in', '0.260 in^2'], ['14 in', '0.174 in^2'], ['16 in', '0.174 in^2'],
-                   ['18 in', '0.174 in^2'], ['20 in', '0.174 in^2']]
-    rebound_orifice_area: '0.087 in^2'
+    metering_pin: [['0 in', '0.723 in^2'], ['2 in', '0.674 in^2'], ['4 in', '0.620 in^2'],
+                   ['6 in', '0.559 in^2'], ['8 in', '0.487 in^2'], ['10 in', '0.395 in^2'],
+                   ['12 in', '0.237 in^2'], ['14 in', '0.230 in^2'], ['16 in', '0.230 in^2'],
+                   ['18 in', '0.230 in^2'], ['20 in', '0.230 in^2']]
+    rebound_orifice_area: '0.115 in^2'
     discharge_coefficient: 0.9
     oil_density: '850 kg/m^3'
     seal_friction: '1230 lbf'
@@ -264,11 +266,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3
     hydraulic_area: '35 in^2'
-    metering_pin: [['0 in', '0.729 in^2'], ['2 in', '0.680 in^2'], ['4 in', '0.627 in^2'],
-                   ['6 in', '0.567 in^2'], ['8 in', '0.497 in^2'], ['10 in', '0.407 in^2'],
-                   ['12 in', '0.260 in^2'], ['14 in', '0.174 in^2'], ['16 in', '0.174 in^2'],
-                   ['18 in', '0.174 in^2'], ['20 in', '0.174 in^2']]
-    rebound_orifice_area: '0.087 in^2'
+    metering_pin: [['0 in', '0.723 in^2'], ['2 in', '0.674 in^2'], ['4 in', '0.620 in^2'],
+                   ['6 in', '0.559 in^2'], ['8 in', '0.487 in^2'], ['10 in', '0.395 in^2'],
+                   ['12 in', '0.237 in^2'], ['14 in', '0.230 in^2'], ['16 in', '0.230 in^2'],
+                   ['18 in', '0.230 in^2'], ['20 in', '0.230 in^2']]
+    rebound_orifice_area: '0.115 in^2'
     discharge_coefficient: 0.9
     oil_density: '850 kg/m^3'
     seal_friction: '1230 lbf'
@@ -286,11 +288,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3
     hydraulic_area: '35 in^2'
-    metering_pin: [['0 in', '0.729 in^2'], ['2 in', '0.680 in^2'], ['4 in', '0.627 in^2'],
-                   ['6 in', '0.567 in^2'], ['8 in', '0.497 in^2'], ['10 in', '0.407 in^2'],
-                   ['12 in', '0.260 in^2'], ['14 in', '0.174 in^2'], ['16 in', '0.174 in^2'],
-                   ['18 in', '0.174 in^2'], ['20 in', '0.174 in^2']]
-    rebound_orifice_area: '0.087 in^2'
+    metering_pin: [['0 in', '0.723 in^2'], ['2 in', '0.674 in^2'], ['4 in', '0.620 in^2'],
+                   ['6 in', '0.559 in^2'], ['8 in', '0.487 in^2'], ['10 in', '0.395 in^2'],
+                   ['12 in', '0.237 in^2'], ['14 in', '0.230 in^2'], ['16 in', '0.230 in^2'],
+                   ['18 in', '0.230 in^2'], ['20 in', '0.230 in^2']]
+    rebound_orifice_area: '0.115 in^2'
     discharge_coefficient: 0.9
     oil_density: '850 kg/m^3'
     seal_friction: '1230 lbf'
@@ -308,11 +310,11 @@ struts:
     servicing: isothermal
     polytropic_exponent: 1.3
     hydraulic_area: '35 in^2'
-    metering_pin: [['0 in', '0.729 in^2'], ['2 in', '0.680 in^2'], ['4 in', '0.627 in^2'],
-                   ['6 in', '0.567 in^2'], ['8 in', '0.497 in^2'], ['10 in', '0.407 in^2'],
-                   ['12 in', '0.260 in^2'], ['14 in', '0.174 in^2'], ['16 in', '0.174 in^2'],
-                   ['18 in', '0.174 in^2'], ['20 in', '0.174 in^2']]
-    rebound_orifice_area: '0.087 in^2'
+    metering_pin: [['0 in', '0.723 in^2'], ['2 in', '0.674 in^2'], ['4 in', '0.620 in^2'],
+                   ['6 in', '0.559 in^2'], ['8 in', '0.487 in^2'], ['10 in', '0.395 in^2'],
+                   ['12 in', '0.237 in^2'], ['14 in', '0.230 in^2'], ['16 in', '0.230 in^2'],
+                   ['18 in', '0.230 in^2'], ['20 in', '0.230 in^2']]
+    rebound_orifice_area: '0.115 in^2'
     discharge_coefficient: 0.9
     oil_density: '850 kg/m^3'
     seal_friction: '1230 lbf'

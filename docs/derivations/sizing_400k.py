@@ -237,7 +237,9 @@ def ideal_pin(strut, static_load, share, target, use, rise=0.0):
     The sprung mass m1 = share / g - m2 (lift = weight) decelerates uniformly under the strut force:
     s' = sqrt(V^2 - 2 (target / m1) s), neglecting the tire; the orifice passes the rest of the
     force: k(s) = (target - F_air(s) - F_seal) / s'^2, A_n = sqrt(rho A_h^3 / (2 C_d^2 k)).
-    Beyond 0.9 of the design stroke the area is held.
+    Beyond 0.9 of the design stroke the area is held; from the design stroke on (where the strut
+    sits parked and taxis) it is at least the taxi orifice, whose damping at 1 m/s equals the
+    parked oleo load (the 0.1 sizing rule, kept for the taxi range of the stroke).
     """
     from taxi_sim.kernels.strut import air_force, pack_struts
 
@@ -250,7 +252,9 @@ def ideal_pin(strut, static_load, share, target, use, rise=0.0):
     f_air = np.array([air_force(0, s, SP) for s in held])
     force = target * (1 + rise * (held / use - 0.5))
     k = np.maximum(force - f_air - o.seal_friction, 0.05 * target) / sd2
-    return xs, np.sqrt(o.oil_density * o.hydraulic_area ** 3 / (2 * o.discharge_coefficient ** 2 * k))
+    area = np.sqrt(o.oil_density * o.hydraulic_area ** 3 / (2 * o.discharge_coefficient ** 2 * k))
+    taxi = math.sqrt(o.oil_density * o.hydraulic_area ** 3 / (2 * o.discharge_coefficient ** 2 * static_load))
+    return xs, np.where(xs >= use * (1 - 1e-9), np.maximum(area, taxi), area)
 
 
 def tune_pin(strut, tires, static_load, share_scale, iterations=12):
