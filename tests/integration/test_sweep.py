@@ -78,7 +78,7 @@ def test_same_rows_with_one_worker_two_workers_and_dask(tmp_path, capsys, cluste
 def test_a_failing_case_does_not_stop_the_others(tmp_path, capsys):
     # the first case is so fast that the taxi lift exceeds the weight: bad input for that case only
     path = tmp_path / "fail.yaml"
-    path.write_text(f"base: {BASE.as_posix()}\naxes:\n  speed: ['400 kn', '60 kn']\n  tire_model: [spring]\n"
+    path.write_text(f"base: {BASE.as_posix()}\naxes:\n  speed: ['289 kn', '60 kn']\n  tire_model: [spring]\n"
                     "duration: 0.3 s\noutput: {rate: 100 Hz}\n")
     rc, out, err = sweep(capsys, path, "--out", tmp_path / "out", "--workers", "1")
     assert rc == 1

@@ -124,23 +124,14 @@ def _envelope(result) -> dict | None:
 
 
 def _peak_columns(result, aircraft) -> dict:
-    """The sweep's peak columns: ``taxi_sim.peaks.sweep_columns`` when it exists, and the solver figures."""
-    try:
-        from ..peaks import sweep_columns
-    except ImportError:
-        sweep_columns = None
-    st = result.stats
-    cols = sweep_columns(result) if sweep_columns is not None else _peak_columns_0_1(result, aircraft)
-    cols.update(sim_cpu_s=st["cpu_s"] + st["trim_cpu_s"], wall_s=st["wall_s"], steps=st["steps"],
-                t_end_s=st["t_end_s"])
-    return cols
+    """The sweep's columns of a run: per gear (the sweep's own summary), then
+    ``taxi_sim.peaks.sweep_columns`` (every station, strut and wheel peak, from the signal table),
+    then the solver figures."""
+    from ..peaks import sweep_columns
 
-
-def _peak_columns_0_1(result, aircraft) -> dict:
-    """The peak columns of taxi-sim 0.1, from ``result.peaks`` (used until the signal table provides them)."""
-    p, m = result.peaks, result.model
+    p, m, st = result.peaks, result.model, result.stats
     static = {n: float(result.trim.tire_vertical[m.wheel_strut == i].sum()) for i, n in enumerate(m.strut_names)}
-    cols = {f"peak_{name}_accel_g": g for name, g in p["stations_accel_g"].items()}
+    cols = {}
     nose = aircraft.nose_strut.name
     mains = [s.name for s in aircraft.struts if s.name != nose]
     for gear, names in (("nose_gear", [nose]), ("main_gear", mains)):
@@ -152,14 +143,11 @@ def _peak_columns_0_1(result, aircraft) -> dict:
     cols["any_strut_bottomed"] = any(d["bottomed"] for d in p["struts"].values())
     cols["any_tire_bottomed"] = any(d["tire_bottomed"] for d in p["wheels"].values())
     cols["any_wheel_hop"] = any(d["hop"] for d in p["wheels"].values())
-    for name, d in p["struts"].items():
+    cols.update(sweep_columns(result))
+    for name in p["struts"]:
         cols[f"strut.{name}.static_vertical_N"] = static[name]
-        for q in ("max_vertical_N", "min_vertical_N", "max_abs_drag_N", "min_stroke_m", "max_stroke_m",
-                  "bottomed", "topped_out"):
-            cols[f"strut.{name}.{q}"] = d[q]
-    for name, d in p["wheels"].items():
-        cols[f"wheel.{name}.hop"] = d["hop"]
-        cols[f"wheel.{name}.tire_bottomed"] = d["tire_bottomed"]
+    cols.update(sim_cpu_s=st["cpu_s"] + st["trim_cpu_s"], wall_s=st["wall_s"], steps=st["steps"],
+                t_end_s=st["t_end_s"])
     return cols
 
 
