@@ -11,6 +11,7 @@ import math
 import re
 from functools import lru_cache
 
+from . import unit_table
 from .errors import InputError, short
 
 #: Physical kinds and their SI unit (the unit every value is converted to).
@@ -124,6 +125,9 @@ def to_si(value, kind: str, *, file=None, key=None, line=None, default_unit: str
     unit_text = unit_text or default_unit
     if unit_text is None:
         return number
+    fast = unit_table.factor(unit_text, kind)  # common units without building the pint registry
+    if fast is not None:
+        return number * fast
     unit = _parse_unit(unit_text, value, kind, file, key, line)
     target = SI_UNITS[kind]
     import pint

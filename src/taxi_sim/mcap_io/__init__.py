@@ -1,17 +1,26 @@
 """MCAP output and input: the writer, the reader and the protobuf encoding.
 
 * :mod:`.writer` — :class:`McapWriter`, a streaming sink of zstd chunks of
-  fixed-layout protobuf messages packed with numpy;
+  fixed-layout protobuf messages packed with numpy (:mod:`.chunks` builds the
+  chunks and the summary, :mod:`.columns` checks what it is given);
 * :mod:`.reader` — :func:`read_mcap`, a file (finished or not) -> :class:`McapRun`
   (a :class:`~taxi_sim.history.TimeHistory`);
 * :mod:`.decode` — one channel's messages -> columns (fixed layout with numpy,
   other protobuf and JSON message by message);
 * :mod:`.protobuf` — FileDescriptorSet schemas, fixed layouts, the wire format.
 
-The format is described in docs/performance.md ("MCAP output").
+The reader is imported only when used (a run needs the writer alone). The
+format and its figures are in docs/performance.md ("MCAP output").
 """
 
-from .reader import McapRun, read_mcap
 from .writer import FIELD_TYPES, RUN_STATUS, McapWriter
 
 __all__ = ["FIELD_TYPES", "RUN_STATUS", "McapRun", "McapWriter", "read_mcap"]
+
+
+def __getattr__(name):
+    if name in ("McapRun", "read_mcap"):
+        from . import reader
+
+        return getattr(reader, name)
+    raise AttributeError(name)
