@@ -25,3 +25,52 @@ def write_scenario(folder: Path, name: str, runway: Path, speed="60 kn", start_x
     path.write_text(f"aircraft: {aircraft}\nrunway: {runway}\nspeed: {speed}\nstart_x: {start_x}\n"
                     f"duration: {duration}\noutput: {{rate: {rate}}}\n", encoding="utf-8")
     return path
+
+
+LONG_SCENARIO = ROOT / "benchmarks" / "data" / "long-120s-1khz.yaml"
+BENCH_SCENARIO = ROOT / "scenarios" / "benchmark-60kt-ramp.yaml"
+
+
+def taxi_sim(*args) -> list[str]:
+    """The command line of ``taxi-sim ARGS`` with this interpreter."""
+    import sys
+
+    return [sys.executable, "-m", "taxi_sim.cli", *map(str, args)]
+
+
+def wall_runs(cmd, repeats, env=None):
+    """Wall seconds of ``cmd`` (a fresh process each time), and the CPU of the process tree."""
+    import os
+    import resource
+    import subprocess
+
+    walls, cpus = [], []
+    for _ in range(repeats):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env={**os.environ, **(env or {})})
+        walls.append(time.perf_counter() - t0)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return walls, cpus
+
+
+def load_note() -> str:
+    """The machine's 1-minute load average, which skews wall times on a shared machine."""
+    import os
+
+    return f"{os.cpu_count()} CPUs, 1-min load average {os.getloadavg()[0]:.2f}"
+
+
+def med(values) -> float:
+    return statistics.median(values)
+
+
+def long_file(folder: Path) -> Path:
+    """The 120-s, 1-kHz MCAP file (written by ``taxi-sim run`` if it is not in ``folder`` yet)."""
+    import subprocess
+
+    out = folder / "long-120s.mcap"
+    if not out.exists():
+        subprocess.run(taxi_sim("run", LONG_SCENARIO, "-o", out, "--quiet"), check=True)
+    return out

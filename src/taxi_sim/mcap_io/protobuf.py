@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -111,13 +112,20 @@ def descriptor_set(full_name: str, fields: dict[str, str],
         Field name -> text, stored as the field's leading comment
         (``SourceCodeInfo``), where descriptor-aware tools show it.
     """
+    return _descriptor_set(full_name, tuple(fields.items()), tuple((descriptions or {}).items()))
+
+
+@lru_cache(maxsize=256)
+def _descriptor_set(full_name: str, fields: tuple, descriptions: tuple) -> bytes:
+    """Cached body of :func:`descriptor_set`."""
     package, _, message = full_name.rpartition(".")
     body = _str(1, message)                                   # DescriptorProto.name
     locations = b""
-    for i, (name, kind) in enumerate(fields.items()):
+    descriptions = dict(descriptions)
+    for i, (name, kind) in enumerate(fields):
         f = _str(1, name) + _int(3, i + 1) + _int(4, LABEL_OPTIONAL) + _int(5, PROTO_TYPE[kind])
         body += _len(2, f)                                    # DescriptorProto.field
-        text = (descriptions or {}).get(name)
+        text = descriptions.get(name)
         if text:
             # Location{path = [4 (message_type), 0, 2 (field), i] packed, span = [0, 0, 0], leading_comments}
             path = b"".join(varint(v) for v in (4, 0, 2, i))
@@ -151,11 +159,17 @@ class Layout:
     dtypes: dict
 
 
-def layout(fields: list[tuple[str, int]]) -> Layout | None:
+def layout(fields) -> Layout | None:
     """The fixed layout of a message type, fields (name, protobuf type) in number order 1, 2, ...
 
     None when a field has no fixed size (a string, a varint integer).
     """
+    return _layout(tuple(fields))
+
+
+@lru_cache(maxsize=256)
+def _layout(fields: tuple) -> Layout | None:
+    """Cached body of :func:`layout`."""
     template = bytearray()
     offsets, dtypes = {}, {}
     for number, (name, ptype) in enumerate(fields, start=1):
