@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Sweep speed-up: the same sweep with 1 and with 2 local workers, wall and CPU time.
+"""Sweep speed-up: the same sweep with 1 and with 2 local workers, wall and CPU time (target >= 1.6x).
 
 Each measurement is one whole ``taxi-sim sweep`` in a fresh process and a fresh
 output folder (nothing resumed), as a user runs it: start-up, spawning the
@@ -18,8 +18,8 @@ building, trimming, integrating, writing), without start-up.
 
 Usage::
 
-    python benchmarks/sweep_speedup.py
-    python benchmarks/sweep_speedup.py --sweep scenarios/sweeps/benchmark-speeds.yaml --repeats 1
+    python benchmarks/sweep_speedup.py                      # the 66-case speed sweep, results table only
+    python benchmarks/sweep_speedup.py --sweep scenarios/sweeps/speedup-12.yaml --variants peaks,mcap
     python benchmarks/sweep_speedup.py --json out/sweep-speedup.json --plot docs/figures/sweep-speedup.png
 
 Timing figures depend on the machine and its load; nothing here is asserted.
@@ -41,7 +41,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DEFAULT_SWEEP = ROOT / "scenarios" / "sweeps" / "speedup-12.yaml"
+DEFAULT_SWEEP = ROOT / "scenarios" / "sweeps" / "benchmark-speeds.yaml"
 VARIANTS = {"peaks": [], "mcap": ["--keep-mcap"]}
 
 
@@ -127,10 +127,11 @@ def plot(report, path) -> None:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--sweep", default=str(DEFAULT_SWEEP), help="sweep file (default scenarios/sweeps/speedup-12.yaml)")
+    p.add_argument("--sweep", default=str(DEFAULT_SWEEP),
+                   help="sweep file (default the shipped speed sweep, scenarios/sweeps/benchmark-speeds.yaml)")
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--workers", default="1,2", help="worker counts, comma-separated (default 1,2)")
-    p.add_argument("--variants", default="peaks,mcap", help="peaks, mcap or both (default)")
+    p.add_argument("--variants", default="peaks", help="peaks (default), mcap, or peaks,mcap")
     p.add_argument("--json", help="write the figures as JSON here")
     p.add_argument("--plot", help="write a bar chart of the wall times here")
     args = p.parse_args(argv)
