@@ -81,7 +81,7 @@ def test_a_full_disk_during_a_run_says_where_the_data_is(tmp_path):
         if kept:  # the footer could not be written: the message names the unfinished file, which reads back
             assert str(kept[0]) in err and "unfinished" in err
             run = read_mcap(kept[0])
-            assert len(run["/stations"]["t"]) > 10
+            assert len(run.times) > 10
         else:  # or the file was finished and records why
             assert read_mcap(out).status == "failed"
         assert not (full / "run.mcap.lock").exists()

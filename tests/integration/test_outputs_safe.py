@@ -161,7 +161,7 @@ def _wait_for_partial(proc, out, min_bytes, timeout=90.0):
 
 
 def test_two_runs_onto_the_same_file_never_share_it(tmp_path):
-    sc = flat_scenario(tmp_path, duration="20 s", rate="1000 Hz")
+    sc = flat_scenario(tmp_path, duration="600 s", rate="1000 Hz")
     out = tmp_path / "same.mcap"
     first = _start(["run", sc, "-o", out, "--quiet"])
     _wait_for_partial(first, out, 1)
@@ -180,7 +180,7 @@ def test_two_runs_onto_the_same_file_never_share_it(tmp_path):
 
 
 def test_a_run_after_a_killed_one_keeps_the_killed_runs_data(tmp_path):
-    sc = flat_scenario(tmp_path, duration="60 s", rate="1000 Hz")
+    sc = flat_scenario(tmp_path, duration="600 s", rate="1000 Hz")
     out = tmp_path / "run.mcap"
     killed = _start(["run", sc, "-o", out, "--quiet"])
     partial = _wait_for_partial(killed, out, 300_000)
@@ -195,6 +195,6 @@ def test_a_run_after_a_killed_one_keeps_the_killed_runs_data(tmp_path):
     assert f"kept as {kept}" in again.stderr and partial.name in again.stderr
     assert kept.stat().st_size == size  # not truncated, not rewritten
     recovered = read_mcap(kept)
-    assert recovered.status == "unfinished" and len(recovered["/stations"]["t"]) > 100
+    assert recovered.status == "incomplete" and len(recovered.times) > 100
     assert read_mcap(out).status == "ok"
     assert not partials(out)

@@ -113,11 +113,11 @@ def test_a_signal_stops_a_run_whose_integrator_makes_no_progress(tmp_path):
 
 def test_a_piped_run_prints_progress_on_stderr_every_few_seconds(tmp_path):
     out = tmp_path / "run.mcap"
-    proc = start(["run", scenario(tmp_path), "-o", out])  # stdout and stderr are pipes, not terminals
+    proc = start(["run", scenario(tmp_path, duration="3600 s", rate="100 Hz"), "-o", out])  # pipes, not terminals
     wait_until_running(proc, out)
     time.sleep(5.0)
     _, stdout, stderr = stop_and_time(proc, signal.SIGTERM)
     lines = [line for line in stderr.splitlines() if line.startswith("taxi-sim: simulating: t = ")]
     assert len(lines) >= 2, stderr
-    assert "/ 60.000 s" in lines[0] and "wall time" in lines[0]
+    assert "/ 3600.000 s" in lines[0] and "wall time" in lines[0]
     assert "\r" not in stderr  # no terminal control characters in a log

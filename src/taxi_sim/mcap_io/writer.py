@@ -6,9 +6,10 @@ File layout (MCAP spec, https://mcap.dev/spec):
   is declared (before any of its messages), metadata records and attachments
   as they are added;
 * chunks of Message records, zstd-compressed, each followed by its Message
-  Index records; a chunk is closed as soon as it grows past ``chunk_size``
-  bytes (uncompressed), exactly where the reference ``mcap`` writer would
-  close it, and is then written and flushed at once;
+  Index records; a chunk is closed as soon as it grows past its limit
+  (uncompressed: 256 KiB for the first, doubling up to ``chunk_size``), at a
+  message boundary as the reference ``mcap`` writer would close it, and is
+  then written and flushed at once;
 * at :meth:`McapWriter.finish`: the ``run_status`` metadata record, Data End,
   the summary (schemas, channels, statistics, chunk, attachment and metadata
   indexes, summary offsets), footer, magic.
@@ -57,6 +58,10 @@ ENCODING = "protobuf"
 #: zstd level of the chunks (measured on 4-MiB chunks of a 1-kHz run: 1 -> ratio 3.38, 2 -> 3.54 for 20 % more time).
 ZSTD_LEVEL = 2
 
+#: Uncompressed size [bytes] past which the first chunk closes; each next one may be twice as large, up to
+#: ``chunk_size``: a short run, or one stopped early (a full disk, a kill), keeps its first data in small chunks.
+FIRST_CHUNK_SIZE = 256 * 1024
+
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _HEADER = 31  # Message record: opcode 1, length 8, channel 2, sequence 4, log time 8, publish time 8
 _RECORD_DTYPE = [("h_op", "u1"), ("h_len", "<u8"), ("h_ch", "<u2"), ("h_seq", "<u4"),
@@ -86,7 +91,9 @@ class McapWriter:
         Output file.
     chunk_size : int, optional
         Uncompressed size [bytes] past which a chunk is closed, compressed and
-        written. Smaller chunks lose less data if the process is killed.
+        written; the first chunk closes past :data:`FIRST_CHUNK_SIZE` (if
+        smaller) and each next one may be twice as large, up to this. Smaller
+        chunks lose less data if the process is killed.
     profile : str, optional
         MCAP header profile (empty: none).
     atomic : bool, optional
@@ -115,6 +122,7 @@ class McapWriter:
         self.atomic = bool(atomic)
         self.write_path = self.path + ".partial" if self.atomic else self.path
         self.chunk_size = int(chunk_size)
+        self._limit = min(self.chunk_size, FIRST_CHUNK_SIZE)  # doubles with each chunk up to chunk_size
         self.message_count = 0
         self.status: str | None = None
         self._topics: dict[str, _Topic] = {}
@@ -129,6 +137,7 @@ class McapWriter:
         self._chunks = ChunkBuilder(self.chunk_size + 4096, zstd_level)
         self._ns_cache: tuple = (None, None)
         self._finished = False
+        self._failure: BaseException | None = None
         self._pos = 0
         self._file = open(self.write_path, "wb")
         try:
@@ -347,14 +356,14 @@ class McapWriter:
         start = 0
         chunks = self._chunks
         while start < n:
-            if spec.size:  # rows that fit before the chunk grows past chunk_size (then it closes)
-                stop = min(n, start + (self.chunk_size - chunks.used) // spec.size + 1)
+            if spec.size:  # rows that fit before the chunk grows past its limit (then it closes)
+                stop = min(n, start + (self._limit - chunks.used) // spec.size + 1)
                 chunks.pack(spec, ns, arrays, start, stop)
             else:
                 stop = start + 1
                 chunks.pack_one(spec, ns, arrays, start)
             start = stop
-            if chunks.used > self.chunk_size:
+            if chunks.used > self._limit:
                 self._close_chunk()
         spec.sequence += n
         self.message_count += n
@@ -381,6 +390,7 @@ class McapWriter:
         """Write the chunk in progress and its message indexes, and flush."""
         closed = self._chunks.close(self._pos)
         if closed is not None:
+            self._limit = min(2 * self._limit, self.chunk_size)
             chunk, indexes, entry = closed
             self._file.write(chunk)
             self._pos += len(chunk)
@@ -450,9 +460,13 @@ class McapWriter:
         Writes the metadata record ``run_status`` with ``status``, ``reason``
         (empty if None), ``message_count``, ``taxi_sim_version`` and the items
         of ``extra`` (non-strings as JSON; they cannot override those keys).
-        Calling it again does nothing.
+        Calling it again does nothing, or, when it failed (a full disk), raises
+        the same error: the file is closed as it is, readable up to its last
+        complete chunk, and :attr:`finished` stays False.
         """
         if self._finished:
+            if self._failure is not None:
+                raise self._failure
             return
         self._finished = True
         record = {str(k): as_text(v) for k, v in (extra or {}).items()}
@@ -462,16 +476,22 @@ class McapWriter:
             self._close_chunk()  # every message precedes the record
             self._metadata(RUN_STATUS, record)
             self._write(summary(self, self._pos))
-        finally:
-            self._file.close()
+        except BaseException as exc:
+            self._failure = exc
+            try:
+                self._file.close()
+            except OSError:
+                pass
+            raise
+        self._file.close()
         self.status = str(status)
         if self.atomic:
             os.replace(self.write_path, self.path)
 
     @property
     def finished(self) -> bool:
-        """True once :meth:`finish` has been called."""
-        return self._finished
+        """True once :meth:`finish` has succeeded."""
+        return self._finished and self._failure is None
 
     @property
     def bytes_written(self) -> int:
