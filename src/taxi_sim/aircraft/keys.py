@@ -2,7 +2,7 @@
 
 The loader (:mod:`taxi_sim.aircraft.loader`) reads each mapping through these
 schemas, and the key tables of docs/aircraft-format.md are generated from them
-(``<!-- schema:aircraft.NAME -->`` markers; ``python -m taxi_sim.aircraft.keys``
+(``<!-- schema:aircraft.NAME -->`` markers; ``python -m taxi_sim.aircraft``
 rewrites them).  Rules that span keys (one of gross_weight / mass, keys that
 a ``structure`` section replaces) are in the loader.
 """
@@ -187,11 +187,8 @@ def rewrite_doc(path) -> bool:
 register()
 
 def main(argv=None) -> None:
-    """``python -m taxi_sim.aircraft.keys [docs/aircraft-format.md]``: rewrite the doc's key tables."""
+    """``python -m taxi_sim.aircraft [docs/aircraft-format.md]``: rewrite the doc's key tables."""
     argv = sys.argv[1:] if argv is None else argv
     doc = argv[0] if argv else Path(__file__).resolve().parents[3] / "docs" / "aircraft-format.md"
     print(("rewrote " if rewrite_doc(doc) else "up to date: ") + str(doc))
 
-
-if __name__ == "__main__":
-    main()
