@@ -4,7 +4,6 @@
 - :mod:`.keys`: every key of ``aircraft/*.yaml`` declared once (``taxi_sim.schema``)
 - :mod:`.loader`: :func:`load_aircraft` and the checks that span keys
 - :mod:`.stick`: the ``structure:`` section -> modes (mechanics in :mod:`taxi_sim.structure`)
-- ``python -m taxi_sim.aircraft``: rewrite the key tables of docs/aircraft-format.md
 """
 
 from .loader import identifier, load_aircraft

@@ -2,16 +2,12 @@
 
 The loader (:mod:`taxi_sim.aircraft.loader`) reads each mapping through these
 schemas, and the key tables of docs/aircraft-format.md are generated from them
-(``<!-- schema:aircraft.NAME -->`` markers; ``python -m taxi_sim.aircraft``
+(``<!-- schema:aircraft.NAME -->`` markers; ``python -m taxi_sim.docgen``
 rewrites them).  Rules that span keys (one of gross_weight / mass, keys that
 a ``structure`` section replaces) are in the loader.
 """
 
 from __future__ import annotations
-
-import re
-import sys
-from pathlib import Path
 
 from ..schema import REQUIRED, Key, Schema
 from .model import POLYTROPIC_RANGE
@@ -162,33 +158,10 @@ SCHEMAS = {s.name: s for s in (TOP, MASS, POSITION, AERO, STRUT, WHEEL, MODE, ST
 
 
 def register() -> None:
-    """Add the aircraft schemas to ``taxi_sim.schema.REGISTRY`` (when robust's registry exists)."""
+    """Add the aircraft schemas to ``taxi_sim.schema.REGISTRY`` (the doc-table generator reads it)."""
     from .. import schema
 
-    registry = getattr(schema, "REGISTRY", None)
-    if registry is not None:
-        registry.update(SCHEMAS)
-
-
-def rewrite_doc(path) -> bool:
-    """Regenerate the tables between ``<!-- schema:NAME -->`` and ``<!-- /schema -->``; True when changed."""
-    text = Path(path).read_text(encoding="utf-8")
-
-    def table(m):
-        return f"{m.group(1)}\n{SCHEMAS[m.group(2)].markdown()}\n{m.group(3)}"
-
-    new = re.sub(r"(<!-- schema:(aircraft[\w.]*) -->)\n(?:(?!<!-- schema:).)*?(<!-- /schema -->)", table, text,
-                 flags=re.S)
-    if new != text:
-        Path(path).write_text(new, encoding="utf-8")
-    return new != text
+    schema.register(*SCHEMAS.values())
 
 
 register()
-
-def main(argv=None) -> None:
-    """``python -m taxi_sim.aircraft [docs/aircraft-format.md]``: rewrite the doc's key tables."""
-    argv = sys.argv[1:] if argv is None else argv
-    doc = argv[0] if argv else Path(__file__).resolve().parents[3] / "docs" / "aircraft-format.md"
-    print(("rewrote " if rewrite_doc(doc) else "up to date: ") + str(doc))
-
