@@ -178,7 +178,8 @@ def main(argv=None) -> int:
     doc.write_text(new, encoding="utf-8")
     js = REPO / "docs" / "benchmark.json"
     data = json.loads(js.read_text()) if js.exists() else {}
-    data["peaks_before_after"] = {f"{lab}/{p}/{tm}": row for (lab, p, tm), row in results.items()}
+    data["peaks_before_after"] = {f"{lab}/{p}/{tm}": {k: float(f"{v:.6g}") for k, v in row.items()}
+                                  for (lab, p, tm), row in results.items()}
     js.write_text(json.dumps(data, indent=1) + "\n")
     print(f"rewrote {doc} and {js}", file=sys.stderr)
     return 0
