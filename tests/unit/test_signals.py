@@ -83,7 +83,6 @@ def test_expand_covers_every_component(run):
         1 for s in SIGNALS if s.topic.startswith("/wheel/"))
 
 
-@pytest.mark.xfail(reason="until the lead pastes signals.markdown_table() into README.md", strict=False)
 def test_readme_topic_table_is_the_generated_one():
     text = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
     start = text.index("| topic | fields (SI; names carry the unit) |")
