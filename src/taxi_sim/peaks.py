@@ -109,17 +109,42 @@ def build(model, pk_val, pk_t, pk_aux, events=(), extra_flags=None) -> dict:
 
 
 def sweep_columns(result) -> dict:
-    """The sweep's peak columns of one run (flat name -> value), generated from the signal table."""
-    p = result.peaks
+    """The sweep's peak columns of one run (flat name -> value), generated from the signal table.
+
+    ``peak_<station>_accel_g`` (with ``_t_s``, ``_x_m``), per strut and wheel
+    ``strut.<name>.<peak key>`` / ``wheel.<name>.<peak key>`` for every peak
+    key of the table, the strut's static load and flags, and per gear
+    (``nose_gear``, ``main_gear``) the most loaded strut, its peak, static
+    load and the largest drag.
+    """
+    p, m = result.peaks, result.model
+    static = {n: float(result.trim.tire_vertical[m.wheel_strut == i].sum()) for i, n in enumerate(m.strut_names)}
+    keys = {section: [k for sig in peak_signals() if _COMPONENTS[sig.topic][1] == section for k in sig.peaks]
+            for section in ("struts", "wheels")}
     cols = {}
     for name, d in p.get("stations", {}).items():
         cols[f"peak_{name}_accel_g"] = d["accel_g"]
         cols[f"peak_{name}_t_s"] = d["accel_g_t_s"]
         cols[f"peak_{name}_x_m"] = d["accel_g_x_m"]
-    for section in ("struts", "wheels"):
-        for name, d in p.get(section, {}).items():
-            for key, v in d.items():
-                cols[f"{section[:-1]}.{name}.{key}"] = v
+    if p.get("struts"):
+        nose = m.aircraft.nose_strut.name
+        mains = [s for s in m.strut_names if s != nose]
+        for gear, names in (("nose_gear", [nose]), ("main_gear", mains)):
+            if names:
+                top = max(names, key=lambda n: p["struts"][n]["max_vertical_N"])
+                cols.update({f"{gear}.strut": top, f"{gear}.max_vertical_N": p["struts"][top]["max_vertical_N"],
+                             f"{gear}.static_vertical_N": max(static[n] for n in names),
+                             f"{gear}.max_abs_drag_N": max(p["struts"][n]["max_abs_drag_N"] for n in names)})
+        cols["any_strut_bottomed"] = any(d["bottomed"] for d in p["struts"].values())
+        cols["any_tire_bottomed"] = any(d["tire_bottomed"] for d in p["wheels"].values())
+        cols["any_wheel_hop"] = any(d["hop"] for d in p["wheels"].values())
+    for name, d in p.get("struts", {}).items():
+        cols[f"strut.{name}.static_vertical_N"] = static[name]
+        for key in keys["struts"] + ["bottomed", "topped_out"]:
+            cols[f"strut.{name}.{key}"] = d[key]
+    for name, d in p.get("wheels", {}).items():
+        for key in keys["wheels"] + ["hop", "tire_bottomed"]:
+            cols[f"wheel.{name}.{key}"] = d[key]
     return cols
 
 

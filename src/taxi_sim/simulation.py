@@ -153,7 +153,9 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         ``status`` is 'failed' with ``reason`` when the run stopped on a
         fault (the sinks are finished either way); KeyboardInterrupt finishes
         the sinks as 'interrupted' and is re-raised; any other exception
-        finishes them as 'failed' with its text and is re-raised.
+        finishes them as 'failed' with its text and is re-raised (an OSError,
+        such as a full disk, is left to the caller: ``sink.abort``, since
+        finishing would write to the failing file).
     """
     from .peaks import CRITERION_G, Exceedances
 
@@ -247,7 +249,8 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         stats["t_end_s"] = min(stats["t_end_s"], float(fault.time))
     pk = _peaks(model, stepper, events)
     ex = exceed.finish()
-    finish_sinks({"stats": stats, "peaks": pk, "exceedances": ex, "criterion_g": crit})
+    if not isinstance(error, OSError):  # an OS error (full disk) is the sink's own: its caller aborts it
+        finish_sinks({"stats": stats, "peaks": pk, "exceedances": ex, "criterion_g": crit})
     if error is not None:
         raise error
     times, outs = _concat(kept, kept_t)
