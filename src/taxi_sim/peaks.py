@@ -50,7 +50,7 @@ def judged_indices(model):
 
 
 def quantity_tolerances(model):
-    """Per tracked quantity: the margin below the running peak within which a step's extreme is refined."""
+    """Per tracked quantity: how much a step's best point must beat the running extreme to be refined."""
     off, nq = q_offsets(len(model.station_names), model.n_struts, model.n_wheels)
     tol = np.empty(nq)
     tol[:] = 1e-3                                         # forces [N]

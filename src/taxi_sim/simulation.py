@@ -306,7 +306,8 @@ class CompiledStepper:
         self.counts = np.zeros(dopri.N_COUNTS, dtype=np.int64)
         self.t = 0.0
         _, nq = q_offsets(len(model.station_names), model.n_struts, model.n_wheels)
-        self.V = np.zeros((5, nq))
+        self.V = np.zeros((7, nq))
+        self.y_prev, self.K_prev, self.h_prev = np.zeros(len(y0)), np.zeros((7, len(y0))), np.zeros(1)
         self.pk_val = np.full((2, nq), -np.inf)
         self.pk_t = np.zeros((2, nq))
         self.pk_aux = np.zeros((2, nq))
@@ -347,7 +348,7 @@ class CompiledStepper:
                 t, self.y, self.f, h, self.duration, sc.rtol, sc.atol, self.max_step, self.P, self.rate, k,
                 self.n_samples, Y, T, self.CHUNK_SAMPLES, steps, self.counts, self.wbuf, self.sbuf, self.K,
                 d.DP_A, d.DP_B, d.DP_C, d.DP_E, d.DP_P, self.V, self.pk_val, self.pk_t, self.pk_aux, self.qtol,
-                self.judge, self.trace)
+                self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev)
             took = time.perf_counter() - w0
             # aim at chunks of a tenth of the progress interval
             steps = int(min(max(steps * (0.1 * PROGRESS_INTERVAL) / max(took, 1e-6), 1), self.CHUNK_STEPS * 50))

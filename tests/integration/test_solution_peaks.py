@@ -11,44 +11,65 @@ ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
 
 
-def _flat_peaks(r):
-    out = {f"station.{k}": v for k, v in r.peaks["stations_accel_g"].items()}
-    out.update({f"station.{k}.t": d["accel_g_t_s"] for k, d in r.peaks["stations"].items()})
-    for s, d in r.peaks["struts"].items():
-        for k in ("max_vertical_N", "max_abs_drag_N", "max_stroke_m", "min_stroke_m"):
-            out[f"{s}.{k}"] = d[k]
-            out[f"{s}.{k}.t"] = d[f"{k}_t_s"]
+SHIPPED = sorted(p.name for p in (ROOT / "scenarios").glob("*.yaml"))
+
+
+def _tracked(r):
+    """(value, time) of every tracked peak, by name."""
+    out = {}
+    for k, d in r.peaks["stations"].items():
+        out[f"{k}.accel_g"] = (d["accel_g"], d["accel_g_t_s"])
+    for section in ("struts", "wheels"):
+        for name, d in r.peaks[section].items():
+            for k, v in d.items():
+                if f"{k}_t_s" in d:
+                    out[f"{name}.{k}"] = (v, d[f"{k}_t_s"])
     return out
 
 
-@pytest.mark.parametrize("scenario", ["benchmark-60kt-spalls-pair.yaml", "bump-6x3in-60kt.yaml"])
-def test_peaks_do_not_depend_on_the_output_rate(scenario):
-    sc = load_scenario(ROOT / "scenarios" / scenario).with_(duration=1.2)
-    slow = _flat_peaks(simulate(sc.with_(output_rate=50.0), keep=False))
-    fast = _flat_peaks(simulate(sc.with_(output_rate=5000.0), keep=False))
-    for k, v in slow.items():
-        assert fast[k] == pytest.approx(v, rel=5e-3, abs=1e-9), k
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", SHIPPED)
+def test_peaks_at_50_hz_equal_those_at_5_khz(scenario):
+    """Issue 11.1: the same peaks and peak times within 0.5 % whatever the output rate."""
+    sc = load_scenario(ROOT / "scenarios" / scenario)
+    slow = _tracked(simulate(sc.with_(output_rate=50.0), keep=False))
+    fast = _tracked(simulate(sc.with_(output_rate=5000.0), keep=False))
+    assert set(slow) == set(fast)
+    for k, (v, t) in slow.items():
+        assert fast[k][0] == pytest.approx(v, rel=5e-3, abs=1e-9), k
+        assert fast[k][1] == pytest.approx(t, rel=5e-3, abs=1e-9), k
 
 
-def test_solution_peak_is_never_below_a_densely_sampled_maximum():
-    sc = load_scenario(ROOT / "scenarios" / "benchmark-60kt-spalls-pair.yaml").with_(duration=1.0,
-                                                                                      output_rate=20000.0)
-    r = simulate(sc)
+#: Below these the tracked quantities are numerical noise (a flat runway: accelerations ~1e-10 g).
+NOISE = {"g": 1e-6, "N": 1e-3, "m": 1e-9}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", SHIPPED)
+def test_solution_peak_is_never_below_a_densely_sampled_maximum(scenario):
+    sc = load_scenario(ROOT / "scenarios" / scenario)
+    r = simulate(sc.with_(output_rate=20000.0, duration=min(sc.duration, 3.0)))
     for name, d in r.peaks["stations"].items():
         a = r["/stations"][f"{name}_accel_g"]
-        assert abs(d["accel_g"]) >= np.abs(a).max() * (1 - 1e-12), name
+        assert abs(d["accel_g"]) >= np.abs(a).max() - NOISE["g"], name
     for s, d in r.peaks["struts"].items():
-        assert d["max_stroke_m"] >= r[f"/strut/{s}"]["stroke_m"].max() * (1 - 1e-12)
+        o = r[f"/strut/{s}"]
+        assert d["max_vertical_N"] >= o["vertical_load_N"].max() - NOISE["N"], s
+        assert d["min_vertical_N"] <= o["vertical_load_N"].min() + NOISE["N"], s
+        assert d["max_abs_drag_N"] >= np.abs(o["drag_load_N"]).max() - NOISE["N"], s
+        assert d["max_stroke_m"] >= o["stroke_m"].max() - NOISE["m"], s
+        assert d["min_stroke_m"] <= o["stroke_m"].min() + NOISE["m"], s
+    for w, d in r.peaks["wheels"].items():
+        o = r[f"/wheel/{w}"]
+        assert d["max_vertical_N"] >= o["vertical_load_N"].max() - NOISE["N"], w
+        assert d["max_deflection_m"] >= o["deflection_m"].max() - NOISE["m"], w
 
 
-@pytest.mark.xfail(reason="known gap: a strut load peak at a tire-contact kink can be missed by the parabolic "
-                          "in-step search by ~5e-6 relative", strict=False)
-def test_solution_strut_load_peak_is_never_below_a_densely_sampled_maximum():
-    sc = load_scenario(ROOT / "scenarios" / "benchmark-60kt-spalls-pair.yaml").with_(duration=1.0,
-                                                                                      output_rate=20000.0)
-    r = simulate(sc)
-    for s, d in r.peaks["struts"].items():
-        assert d["max_vertical_N"] >= r[f"/strut/{s}"]["vertical_load_N"].max() * (1 - 1e-12)
+def test_peaks_do_not_depend_on_the_output_rate_quick():
+    sc = load_scenario(ROOT / "scenarios" / "benchmark-60kt-spalls-pair.yaml").with_(duration=1.0)
+    slow = _tracked(simulate(sc.with_(output_rate=50.0), keep=False))
+    fast = _tracked(simulate(sc.with_(output_rate=5000.0), keep=False))
+    assert slow == fast
 
 
 def test_rigid_and_elastic_parts_add_up_to_the_total():

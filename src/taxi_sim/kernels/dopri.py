@@ -50,6 +50,10 @@ SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
 
 #: Interior points of each step at which the tracked quantities are evaluated (fractions of the step).
 PEAK_THETA = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
+#: Refinement of an in-step extreme: at most this many evaluations (2 parabolic, then golden sections) ...
+REFINE_STEPS = 30
+#: ... down to a bracket of this fraction of the step.
+REFINE_WIDTH = 1e-6
 #: A step below this fraction of the step bound counts as collapsed ...
 COLLAPSED_STEP_FRACTION = 1e-4
 #: ... and this many collapsed steps in a row stop the run (status -3).
@@ -135,6 +139,16 @@ def _evaluate_point(t, yq, P, acc, wbuf, sbuf, Q, R, counts):
 
 
 @njit(cache=True)
+def _dense_at(u, t, h, y, K, y_prev, K_prev, h_prev, Pd, out):
+    """The solution at t + u h (u >= 0, this step) or t + u h_prev (u < 0, the previous step); its time."""
+    if u >= 0.0:
+        dense(y, h, K, Pd, u, out)
+        return t + u * h
+    dense(y_prev, h_prev, K_prev, Pd, 1.0 + u, out)
+    return t + u * h_prev
+
+
+@njit(cache=True)
 def _vertex(x0, f0, x1, f1, x2, f2):
     """Abscissa of the extreme of the parabola through three points (nan if degenerate)."""
     d = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0)
@@ -145,13 +159,15 @@ def _vertex(x0, f0, x1, f1, x2, f2):
 
 @njit(cache=True)
 def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, judge, trace, n_trace, counts,
-               yq, acc, wbuf, sbuf, Q, R):
+               yq, acc, wbuf, sbuf, Q, R, y_prev, K_prev, h_prev):
     """Peaks inside the step (t, t + h]: interior points, then refinement of new extremes.
 
-    ``V`` (5, nq) holds on entry V[0] = the quantities at t (previous step end);
-    on exit V[0] = Q_end, the quantities at t + h.
+    ``V`` (7, nq) holds on entry V[0] = the quantities at t (previous step end)
+    and V[5], V[6] = how much the previous step raised each running extreme;
+    on exit the same for this step.
     """
     nq = Q_end.shape[0]
+    prev = pk_val.copy()  # the running extremes before this step
     for p in range(1, 4):
         dense(y, h, K, Pd, PEAK_THETA[p], yq)
         _evaluate_point(t + PEAK_THETA[p] * h, yq, P, acc, wbuf, sbuf, Q, R, counts)
@@ -161,7 +177,7 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
     for k in range(nq):
         V[4, k] = Q_end[k]
     n_trace = record(t + h, Q_end, R_end, pk_val, pk_t, pk_aux, judge, trace, n_trace)
-    # refine: for each quantity and sign whose best point is within qtol of its peak (a new extreme)
+    # refine: for each quantity and sign whose best point beats the running extreme by more than qtol
     for k in range(nq):
         for sgn in range(2):
             s = 1.0 if sgn == 0 else -1.0
@@ -169,8 +185,10 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
             for p in range(1, 5):
                 if s * V[p, k] > s * V[best, k]:
                     best = p
-            if s * V[best, k] < pk_val[sgn, k] - qtol[k]:
-                continue  # not at the current extreme: nothing to refine
+            # the record was set at this step's start, by a real rise in the previous step (V[5 + sgn])
+            at_start = best == 0 and s * V[0, k] >= prev[sgn, k] and V[5 + sgn, k] > qtol[k]
+            if s * V[best, k] <= prev[sgn, k] + qtol[k] and not at_start:
+                continue  # no new extreme in this step: nothing to refine
             i = min(max(best, 1), 3)
             xa, xb, xc = PEAK_THETA[i - 1], PEAK_THETA[i], PEAK_THETA[i + 1]
             fa, fb, fc = s * V[i - 1, k], s * V[i, k], s * V[i + 1, k]
@@ -179,15 +197,30 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
                 # unless the parabola through the end three points peaks inside the end interval
                 if best == 4:
                     xa, xb, xc, fa, fb, fc = PEAK_THETA[2], PEAK_THETA[3], 1.0, s * V[2, k], s * V[3, k], s * V[4, k]
+                elif best == 0 and at_start and h_prev > 0.0:
+                    # the extreme is near the step boundary: bracket it across, with the previous step's end
+                    tu = _dense_at(-PEAK_THETA[1], t, h, y, K, y_prev, K_prev, h_prev, Pd, yq)
+                    _evaluate_point(tu, yq, P, acc, wbuf, sbuf, Q, R, counts)
+                    n_trace = record(tu, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace)
+                    xa, xb, xc, fa, fb, fc = -PEAK_THETA[1], 0.0, PEAK_THETA[1], s * Q[k], s * V[0, k], s * V[1, k]
                 elif best == 0:
                     xa, xb, xc, fa, fb, fc = 0.0, PEAK_THETA[1], PEAK_THETA[2], s * V[0, k], s * V[1, k], s * V[2, k]
-            for _ in range(2):
-                xv = _vertex(xa, fa, xb, fb, xc, fc)
-                if not (xv > xa and xv < xc) or abs(xv - xb) < 1e-6:
-                    break
-                dense(y, h, K, Pd, xv, yq)
-                _evaluate_point(t + xv * h, yq, P, acc, wbuf, sbuf, Q, R, counts)
-                n_trace = record(t + xv * h, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace)
+            bracketed = fb >= fa and fb >= fc and xa < xb < xc  # an interior extreme: golden sections may go on
+            for it in range(REFINE_STEPS if bracketed else 2):
+                if it < 2:  # parabolic steps first (smooth extremes), then golden sections (kinks)
+                    xv = _vertex(xa, fa, xb, fb, xc, fc)
+                    if not (xv > xa and xv < xc) or abs(xv - xb) < 1e-6:
+                        xv = math.nan
+                if it >= 2 or not math.isfinite(xv):
+                    if not bracketed or xc - xa < REFINE_WIDTH:
+                        break
+                    if xc - xb > xb - xa:
+                        xv = xb + 0.381966 * (xc - xb)
+                    else:
+                        xv = xb - 0.381966 * (xb - xa)
+                tv = _dense_at(xv, t, h, y, K, y_prev, K_prev, h_prev, Pd, yq)
+                _evaluate_point(tv, yq, P, acc, wbuf, sbuf, Q, R, counts)
+                n_trace = record(tv, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace)
                 fv = s * Q[k]
                 # keep the best point and its two neighbours
                 if xv < xb:
@@ -202,12 +235,15 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
                         xc, fc = xv, fv
     for k in range(nq):
         V[0, k] = Q_end[k]
+        V[5, k] = pk_val[0, k] - prev[0, k]
+        V[6, k] = pk_val[1, k] - prev[1, k]
     return n_trace
 
 
 @njit(cache=True)
 def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_samples, Y_out, T_out, soft_limit,
-           max_steps, counts, wbuf, sbuf, K, A, B, C, E, Pd, V, pk_val, pk_t, pk_aux, qtol, judge, trace):
+           max_steps, counts, wbuf, sbuf, K, A, B, C, E, Pd, V, pk_val, pk_t, pk_aux, qtol, judge, trace, y_prev, K_prev,
+           h_prev):
     """Advance until t_end, ``max_steps`` steps, ``soft_limit`` samples written, or the trace is full.
 
     ``y`` and ``f`` (the state and its derivative) are updated in place.
@@ -216,7 +252,8 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
     of ``Y_out`` (times in ``T_out``) from each step's dense output (``Y_out``
     must hold ``soft_limit`` plus the samples of one step).  ``counts``
     accumulates the N_COUNTS figures; peaks go into pk_val / pk_t / pk_aux
-    (rows MAX, MIN) and the judged stations' values into ``trace``.
+    (rows MAX, MIN) and the judged stations' values into ``trace``;
+    ``y_prev``, ``K_prev``, ``h_prev`` (1,) keep the last step (h_prev 0: none).
 
     Returns
     -------
@@ -296,7 +333,12 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
         # the FSAL evaluation at the step end holds every force of the new state
         quantities(P, f_new[n // 2:], wbuf, sbuf, Q_end, R_end)
         n_trace = track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, judge, trace, n_trace,
-                             counts, yq, acc, wq, sq, Q, R)
+                             counts, yq, acc, wq, sq, Q, R, y_prev, K_prev, h_prev[0])
+        for k in range(n):  # the previous step, for extremes at a step boundary
+            y_prev[k] = y[k]
+            for j in range(7):
+                K_prev[j, k] = K[j, k]
+        h_prev[0] = h
         # dense output at the sample times inside (t, t_new]
         while k_sample < n_samples and k_sample / rate <= t_new:
             ts = k_sample / rate
