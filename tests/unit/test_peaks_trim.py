@@ -1,0 +1,76 @@
+"""Trim on the compiled forces; peaks, exceedances and the envelope (taxi_sim.peaks)."""
+
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from taxi_sim import compiled, load_scenario, simulate
+from taxi_sim.motion import ConstantSpeed
+from taxi_sim.peaks import CRITERION_G, Exceedances, parse_criterion, write_csv
+from taxi_sim.simulation import build_model
+from taxi_sim.trim import trim
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def test_trim_zeroes_the_compiled_accelerations_and_balances_the_weight():
+    sc = load_scenario(DATA / "scenario-bump.yaml")
+    model = build_model(sc)
+    tr = trim(model)
+    acc, w, s = compiled.evaluate(compiled.pack(model), [0.0], np.concatenate([tr.position, np.zeros(model.n)]))
+    assert np.abs(acc).max() < 1e-6
+    weight = model.aircraft.weight
+    assert tr.tire_vertical.sum() == pytest.approx(weight - tr.lift, rel=1e-9)
+    assert 0.0 < tr.lift < weight
+
+
+def test_parse_criterion():
+    assert parse_criterion("0.3 g") == 0.3 and parse_criterion(0.5) == 0.5 and CRITERION_G == 0.4
+    for bad in ("-1 g", "0 g", "x g", "nan"):
+        with pytest.raises(ValueError):
+            parse_criterion(bad)
+
+
+def _fake_model():
+    return SimpleNamespace(station_names=["pilot", "cg"], motion=ConstantSpeed(100.0, 20.0))
+
+
+def test_exceedances_on_a_known_signal():
+    """a(t) = 0.8 sin(2 pi t) for the pilot, 0 for the cg: |a| > 0.4 g where |sin| > 1/2."""
+    t = np.linspace(0.0, 1.0, 20001)
+    trace = np.column_stack([t, 0.8 * np.sin(2 * np.pi * t), np.zeros_like(t)])
+    ex = Exceedances(_fake_model(), 0.4)
+    for chunk in np.array_split(trace, 7):  # fed in chunks, as the stepper returns them
+        ex.feed(chunk)
+    items = ex.finish()
+    assert [e["station"] for e in items] == ["pilot", "pilot"]
+    np.testing.assert_allclose([items[0]["start_s"], items[0]["end_s"]], [1 / 12, 5 / 12], atol=1e-6)
+    np.testing.assert_allclose([items[1]["start_s"], items[1]["end_s"]], [7 / 12, 11 / 12], atol=1e-6)
+    assert items[0]["peak_g"] == pytest.approx(0.8, rel=1e-6) and items[1]["peak_g"] == pytest.approx(-0.8, rel=1e-6)
+    assert items[0]["peak_t_s"] == pytest.approx(0.25, abs=1e-4)
+    assert items[0]["start_x_m"] == pytest.approx(100.0 + 20.0 / 12, abs=1e-4)
+    assert items[0]["speed_mps"] == 20.0
+    edges, peak = ex.envelope("pilot", 5.0)  # x from 100 to 120 m in 5-m bins: 0.25 s each
+    assert len(peak) == 4 and edges[0] == 100.0
+    np.testing.assert_allclose(peak, 0.8, rtol=1e-6)
+
+
+def test_exceedances_csv(tmp_path):
+    ex = Exceedances(_fake_model(), 0.4)
+    t = np.linspace(0, 1, 101)
+    ex.feed(np.column_stack([t, np.where((t > 0.2) & (t < 0.3), 0.5, 0.0), np.zeros_like(t)]))
+    path = tmp_path / "ex.csv"
+    write_csv(path, ex.finish())
+    lines = path.read_text().splitlines()
+    assert lines[0].startswith("station,start_s,end_s") and len(lines) == 2 and lines[1].startswith("pilot,")
+
+
+def test_a_run_reports_exceedances_in_its_status(tmp_path):
+    r = simulate(load_scenario(DATA / "scenario-bump.yaml").with_(duration=0.6), criterion_g=0.05)
+    assert r.exceedances and all(abs(e["peak_g"]) > 0.05 for e in r.exceedances)
+    assert all(e["start_s"] <= e["peak_t_s"] <= e["end_s"] for e in r.exceedances)
+    assert r.metadata["scenario"]["criterion_g"] == 0.05
+    edges, peak = r.envelope("pilot", 1.0)
+    assert np.nanmax(peak) == pytest.approx(abs(r.peaks["stations"]["pilot"]["accel_g"]), rel=1e-12)
