@@ -27,6 +27,7 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--top", type=int, default=15)
+    p.add_argument("--json")
     args = p.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [sys.executable, "-X", "importtime", *taxi_sim("run", BENCH_SCENARIO, "-o", Path(tmp) / "b.mcap",
@@ -48,6 +49,11 @@ def main(argv=None) -> int:
         print(f"  {mod}: {'IMPORTED' if mod in names else 'not imported'}")
     walls, _ = wall_runs(taxi_sim("--help"), args.repeat)
     print(f"taxi-sim --help: {med(walls):.2f} s wall (median of {args.repeat})")
+    if args.json:
+        import json
+
+        report = {"top": top, "not_needed": {m: m in names for m in NOT_NEEDED}, "help_wall_s": med(walls)}
+        Path(args.json).write_text(json.dumps(report, indent=1) + "\n")
     return 0
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Write long-rough-4km.csv: a deterministic, synthetic rough profile 4 km long (NOT a measurement).
 
-z(x) = w(s) * sum_j a_j sin(2 pi s / L_j + 1.7 j), s = x - 20 m, L_j = 64, 32, 16, 8, 4, 2 m,
+z(x) = w(s) * sum_j a_j sin(2 pi s / L_j + 1.7 j), s = x - 20 m, L_j = 256, 128, 64, 32, 16, 8, 4, 2 m,
 a_j = 5 mm * sqrt(L_j / 32 m), w a raised-cosine taper over the first and last 10 m; rows every
 0.25 m from x = 20 to 3980 m (15,841 rows), level ground outside (the YAML's extent is 0-4000 m).
 It is the input of the 120-s, 1-kHz benchmark (benchmarks/end_to_end.py):
@@ -18,7 +18,7 @@ s = x - 20.0
 length = s[-1]
 w = np.minimum(1.0, np.minimum(s, length - s) / 10.0)
 w = 0.5 - 0.5 * np.cos(np.pi * w)
-L = np.array([64.0, 32.0, 16.0, 8.0, 4.0, 2.0])
+L = np.array([256.0, 128.0, 64.0, 32.0, 16.0, 8.0, 4.0, 2.0])
 a = 0.005 * np.sqrt(L / 32.0)
 z = w * sum(a[j] * np.sin(2 * np.pi * s / L[j] + 1.7 * (j + 1)) for j in range(len(L)))
 out = Path(__file__).with_name("long-rough-4km.csv")
