@@ -135,7 +135,6 @@ class McapWriter:
         self._channel_counts: dict[int, int] = {}
         self._time_range: list[int] | None = None
         self._chunks = ChunkBuilder(self.chunk_size + 4096, zstd_level)
-        self._ns_cache: tuple = (None, None)
         self._finished = False
         self._failure: BaseException | None = None
         self._pos = 0
@@ -333,8 +332,7 @@ class McapWriter:
         topic : str
             A declared topic.
         times : array_like, shape (n,)
-            Simulated times [s], finite and non-negative. The same array
-            object given for several topics is converted to ns once.
+            Simulated times [s], finite and non-negative.
         columns : mapping of str to array_like, shape (n,)
             One column per declared field.
 
@@ -374,17 +372,12 @@ class McapWriter:
             self._time_range = [lo, hi] if tr is None else [min(tr[0], lo), max(tr[1], hi)]
 
     def _times_ns(self, times, topic: str) -> np.ndarray:
-        cached, ns = self._ns_cache
-        if cached is times and ns is not None:
-            return ns
         t = np.asarray(times, dtype=np.float64)
         if t.ndim != 1:
             raise ValueError(f"topic {topic!r}: times must be one-dimensional, got shape {t.shape}")
         if t.size and not (np.isfinite(t).all() and t.min() >= 0.0):
             raise ValueError(f"topic {topic!r}: times must be finite and non-negative")
-        ns = np.rint(t * 1e9).astype(np.uint64)
-        self._ns_cache = (times, ns) if isinstance(times, np.ndarray) else (None, None)
-        return ns
+        return np.rint(t * 1e9).astype(np.uint64)
 
     def _close_chunk(self) -> None:
         """Write the chunk in progress and its message indexes, and flush."""
