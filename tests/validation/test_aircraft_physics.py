@@ -213,10 +213,50 @@ def test_convergence_as_tolerances_tighten():
     assert e6 < 1e-3
 
 
-def test_step_bound_covers_shortest_feature():
-    model = build_model(TRICYCLE_BUMP)
+def test_step_bound_covers_shortest_feature(tmp_path):
+    """With the bound, a feature shorter than the footprint is not jumped over.
+
+    A 4-cm x 2-cm spike at a loose tolerance: the error control alone takes
+    long steps on the flat and loses about a fifth of the load increment;
+    with the bound the increment agrees with an independent run at a tenth
+    of the step.
+    """
     from taxi_sim.simulation import step_bound
 
+    model = build_model(TRICYCLE_BUMP)
     h, length = step_bound(model, trim(model), TRICYCLE_BUMP.duration)
-    assert length == pytest.approx(6 * 0.0254)  # the 6-in bump top
-    assert h * model.speed <= length + 1e-12
+    assert length == pytest.approx(6 * 0.0254)  # the 6-in bump top controls
+    rw = tmp_path / "spike.yaml"
+    rw.write_text("points: [[0, 0], [120, 0], [120.02, 0.02], [120.04, 0], [500, 0]]\n")
+    sc = TRICYCLE_BUMP.with_(runway=rw, rtol=1e-2, atol=1e-4, start_x=60.0, duration=3.0)
+    bounded = simulate(sc)
+    h = bounded.stats["max_step_s"]
+    tiny = simulate(sc.with_(max_step=h / 10))
+    static = bounded.trim.tire_vertical[bounded.model.wheel_strut == 0].sum()
+    got = bounded.peaks["struts"]["nose"]["max_vertical_N"] - static
+    ref = tiny.peaks["struts"]["nose"]["max_vertical_N"] - static
+    assert ref > 0.02 * static  # the spike does load the nose gear
+    assert got == pytest.approx(ref, rel=0.02)
+
+def test_modal_aerodynamic_damping_follows_the_speed():
+    """zeta(V) = zeta + c V / (2 M omega) (docs/aircraft-model.md, A8): the logarithmic decrement of a
+    decoupled mode, delta = 2 pi zeta / sqrt(1 - zeta^2) (free decay of a damped oscillator)."""
+    import dataclasses
+
+    base = build_model(TRICYCLE_FLAT, "pneumatic")
+    m0 = base.aircraft.modes[0]
+    c = 0.03 * 2 * m0.generalized_mass * 2 * np.pi * m0.frequency / base.speed  # adds 0.03 at this speed
+    ac = dataclasses.replace(base.aircraft, modes=(dataclasses.replace(m0, aero_damping_per_speed=c),)
+                             + tuple(base.aircraft.modes[1:]))
+    model = build_model(TRICYCLE_FLAT, "pneumatic", aircraft=ac)
+    model.T[:, 3:] = 0.0
+    model.modal_static_force[:] = 0.0
+    tr = trim(model)
+    y0 = np.concatenate([tr.position, np.zeros(model.n)])
+    y0[3] = 0.01
+    t, Y = _free_response(model, y0, 2.0, n=20001)
+    q = Y[:, 3]
+    k = np.flatnonzero((q[1:-1] > q[:-2]) & (q[1:-1] > q[2:])) + 1
+    delta = np.log(q[k[0]] / q[k[1]])
+    zeta = delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
+    assert zeta == pytest.approx(m0.damping_ratio + 0.03, rel=2e-3)
