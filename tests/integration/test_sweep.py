@@ -100,10 +100,12 @@ def test_a_failing_case_does_not_stop_the_others(tmp_path, capsys):
 def test_a_run_that_fails_part_way_is_recorded_with_its_peaks(tmp_path, capsys):
     from taxi_sim import read_mcap
 
-    # main struts of 17 in with a soft stop over a 10-ft x 8-in bump at 100 kn: through the stop
+    # main struts of 17 in with a soft stop over a 10-ft x 8-in bump at 100 kn: through the stop (the nose
+    # strut, which would bottom on that bump too, gets a stiff stop)
     path = tmp_path / "stop.yaml"
     path.write_text(f"base: {BASE.as_posix()}\naxes:\n  runway: [{(ROOT / 'tests/data/bump-10ft-8in.yaml').as_posix()}]\n"
-                    "  speed: ['100 kn']\n  aircraft.struts.main-*.stop_stiffness: ['1e3 N/m']\n"
+                    "  speed: ['100 kn']\n  aircraft.struts.nose.stop_stiffness: ['1e9 N/m']\n"
+                    "  aircraft.struts.main-*.stop_stiffness: ['1e3 N/m']\n"
                     "  aircraft.struts.main-*.stroke: ['17 in', '20 in']\n"
                     "start_x: 99 m\nduration: 0.6 s\noutput: {rate: 100 Hz}\n")
     rc, out, err = sweep(capsys, path, "--out", tmp_path / "out", "--workers", "2", "--keep-mcap")
