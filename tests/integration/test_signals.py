@@ -8,6 +8,7 @@ is finished as 'interrupted'.
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import time
@@ -118,3 +119,17 @@ def test_a_piped_run_prints_progress_on_stderr_every_few_seconds(tmp_path):
     assert len(lines) >= 2, stderr
     assert "/ 600.000 s" in lines[0] and "wall time" in lines[0]
     assert "\r" not in stderr  # no terminal control characters in a log
+
+
+def test_sigterm_outside_a_run_is_an_interrupt_too(tmp_path):
+    """A long load-deflection (millions of deflections) stopped by SIGTERM: exit 143, one line, no temporary file."""
+    csv = tmp_path / "curve.csv"
+    proc = start(["load-deflection", DATA / "tire-c130.yaml", "--to", "14 in", "--step", "3e-6 in", "--csv", csv])
+    time.sleep(4.0)
+    if proc.poll() is not None:
+        pytest.skip("the curve was computed before the signal could be sent")
+    took, _, stderr = stop_and_time(proc, signal.SIGTERM)
+    assert took < 2.0
+    assert proc.returncode == 128 + signal.SIGTERM, stderr
+    assert stderr.strip().splitlines()[-1] == "taxi-sim: interrupted by SIGTERM" and "Traceback" not in stderr
+    assert os.listdir(tmp_path) == []

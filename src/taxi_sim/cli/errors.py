@@ -23,10 +23,11 @@ operating-system error is bad input before it and a failed run after it.
 from __future__ import annotations
 
 import os
+import signal
 import sys
 
 from ..errors import InputError, SimulationError
-from .common import exit_status
+from .common import RunInterrupted, exit_status
 
 
 def started(args) -> None:
@@ -48,10 +49,30 @@ def _os_message(exc: OSError) -> str:
     return what
 
 
+def _terminate(signum, frame):
+    raise RunInterrupted(signum)
+
+
 def run_guarded(func, args) -> int:
-    """``func(args)``, every error class turned into an exit status and one stderr line."""
+    """``func(args)``, every error class turned into an exit status and one stderr line.
+
+    SIGTERM outside a run's own handling (loading, building, writing a CSV)
+    is an interrupt like Ctrl-C: exit 143 with one line, temporary files removed.
+    """
     args._started = False
     args._notes = []
+    try:
+        old = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread
+        old = None
+    try:
+        return _guarded(func, args)
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGTERM, old)
+
+
+def _guarded(func, args) -> int:
     try:
         return func(args)
     except InputError as exc:
