@@ -129,7 +129,7 @@ def test_sigterm_outside_a_run_is_an_interrupt_too(tmp_path):
     if proc.poll() is not None:
         pytest.skip("the curve was computed before the signal could be sent")
     took, _, stderr = stop_and_time(proc, signal.SIGTERM)
-    assert took < 2.0
+    assert took < 5.0  # taken when the current compiled call returns (a first run may still be compiling)
     assert proc.returncode == 128 + signal.SIGTERM, stderr
     assert stderr.strip().splitlines()[-1] == "taxi-sim: interrupted by SIGTERM" and "Traceback" not in stderr
     assert os.listdir(tmp_path) == []
