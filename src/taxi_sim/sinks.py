@@ -10,6 +10,9 @@ How :class:`McapSink` writes ``run.mcap``:
 2. The run is written to a unique ``run.mcap.<pid>.<random>.partial`` in the same
    folder, its chunks flushed every ``flush_seconds``, so a killed process loses
    at most that much (``taxi_sim.read_mcap`` reads an incomplete file).
+   Before each batch the free space is checked: below :data:`MIN_FREE_BYTES` the
+   run stops with an ``OSError`` (ENOSPC) before anything is cut short, and its
+   file is finished as failed in the space kept by a 1-MiB reserve file.
 3. When the run ends the file is finished (``run_status`` says how) and renamed:
    to ``run.mcap`` when it succeeded, when there was no file there, or with
    ``force``; else to ``run.failed.mcap`` / ``run.interrupted.mcap`` beside the
@@ -70,6 +73,7 @@ class McapSink:
         self.partial_path = None
         self.recovered = []
         self._lock_fd = None
+        self._reserve = None
         self._last_flush = 0.0
 
     # -- one run per output file ---------------------------------------------
@@ -83,13 +87,21 @@ class McapSink:
         Raises
         ------
         InputError
-            Another run holds the lock, or the lock file cannot be made (a
-            folder in its place, a read-only folder).
+            Another run holds the lock, the lock file cannot be made (a folder
+            in its place, a read-only folder), or the disk has less than
+            :data:`MIN_FREE_BYTES` free.
         """
         if self._lock_fd is not None:
             return []
+        free = _free_bytes(self.path.parent if str(self.path.parent) else Path("."))
+        if free is not None and free < MIN_FREE_BYTES:
+            raise InputError(f"the disk holding it has {free / 1024:,.0f} kB free; a run needs at least "
+                             f"{MIN_FREE_BYTES >> 20} MiB free to write and finish its file", file=str(self.path))
         self._lock_fd = _lock(self.lock_path, self.path)
         notes = []
+        for old in stale_reserves(self.path):  # space set aside by killed runs
+            with contextlib.suppress(OSError):
+                os.unlink(old)
         for old in stale_partials(self.path):
             kept = recovered_path(self.path)
             try:
@@ -120,6 +132,8 @@ class McapSink:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.claim()
         self.partial_path = temporary_name(self.path)
+        self._reserve = _reserve_space(self.partial_path.with_name(self.partial_path.name[:-len(".partial")]
+                                                                   + ".reserve"))
         self.writer = McapWriter(self.partial_path, profile="", atomic=False)
         for topic, fields in topics.items():
             self.writer.add_topic(topic, fields, title=f"taxi-sim {topic}",
@@ -148,6 +162,7 @@ class McapSink:
             self.writer.add_attachment(name, text, "application/yaml")
 
     def write(self, times, outputs):
+        self._check_room()
         for topic, columns in outputs.items():
             self.writer.write_many(topic, times, columns)
         now = time.monotonic()
@@ -157,11 +172,32 @@ class McapSink:
 
     def finish(self, status, reason, extra):
         if self.writer is not None and not self.writer.finished:
-            self.writer.finish(status, reason, extra)
+            self._free_reserve()  # room for the footer on a full disk
+            try:
+                self.writer.finish(status, reason, extra)
+            except OSError as exc:
+                if self.writer.finished:
+                    raise
+                # the disk filled up: say so in the file if the footer fits now
+                self.writer.finish("failed", f"{reason or status}; then: cannot write: {exc.strerror or exc}", extra)
             final = self._destination(status)
             os.replace(self.partial_path, final)
             self.final_path = final
             self.release()
+
+    def _check_room(self) -> None:
+        """Stop the run cleanly before the disk fills: a record cut short would hide the file's end."""
+        free = _free_bytes(self.partial_path.parent)
+        if free is not None and free < MIN_FREE_BYTES:
+            raise OSError(errno.ENOSPC, f"the disk is nearly full ({free / 1024:,.0f} kB free, below the "
+                                        f"{MIN_FREE_BYTES >> 20} MiB taxi-sim keeps to finish the file)",
+                          str(self.partial_path.parent))
+
+    def _free_reserve(self) -> None:
+        reserve, self._reserve = getattr(self, "_reserve", None), None
+        if reserve is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(reserve)
 
     def abort(self, status, reason):
         """Finish the file when the run stopped outside the integrator (an OS error, trim, a signal)."""
@@ -172,6 +208,41 @@ class McapSink:
         if status == "ok" or self.force or not self.path.exists():
             return self.path
         return failed_path(self.path, status)
+
+
+#: Space set aside beside a run's file [bytes] and freed to finish it: a full disk still gets its footer.
+RESERVE_BYTES = 1 << 20
+#: Free space below which a run stops before writing more [bytes]: twice the largest chunk (4 MiB).
+MIN_FREE_BYTES = 8 << 20
+
+
+def _free_bytes(folder: Path):
+    """Bytes free to this user on the disk holding ``folder``, or None when it cannot be told."""
+    try:
+        st = os.statvfs(folder)
+    except (OSError, AttributeError):
+        return None
+    return st.f_bavail * st.f_frsize
+
+
+def _reserve_space(path: Path):
+    """A file of :data:`RESERVE_BYTES` (allocated, not sparse), or None when the disk has no room for it."""
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    except OSError:
+        return None
+    try:
+        if hasattr(os, "posix_fallocate"):
+            os.posix_fallocate(fd, 0, RESERVE_BYTES)
+        else:  # pragma: no cover
+            os.write(fd, b"\0" * RESERVE_BYTES)
+    except OSError:
+        os.close(fd)
+        with contextlib.suppress(OSError):
+            os.unlink(path)
+        return None
+    os.close(fd)
+    return path
 
 
 def _lock(lock_path: Path, path: Path) -> int:
@@ -223,6 +294,16 @@ def _read_owner(fd: int) -> str:
 def stale_partials(path: Path) -> list:
     """``.partial`` files of ``path`` on disk: ``<name>.partial`` (0.1) and ``<name>.<pid>.<random>.partial``."""
     pattern = re.compile(re.escape(path.name) + r"(?:\.\d+\.[0-9a-f]+)?\.partial$")
+    try:
+        names = os.listdir(path.parent if str(path.parent) else ".")
+    except OSError:
+        return []
+    return sorted(path.with_name(n) for n in names if pattern.match(n))
+
+
+def stale_reserves(path: Path) -> list:
+    """``<name>.<pid>.<random>.reserve`` files of ``path`` (space set aside by runs that were killed)."""
+    pattern = re.compile(re.escape(path.name) + r"\.\d+\.[0-9a-f]+\.reserve$")
     try:
         names = os.listdir(path.parent if str(path.parent) else ".")
     except OSError:

@@ -31,12 +31,12 @@ def scenario(folder, duration="0.05 s"):
 
 
 @contextlib.contextmanager
-def tmpfs(folder, *options):
+def tmpfs(folder, *options, size="200k"):
     """A small tmpfs mounted at ``folder`` (root only; the test is skipped otherwise)."""
     folder.mkdir()
     if os.geteuid() != 0:
         pytest.skip("mounting a tmpfs needs root")
-    opts = ",".join(("size=200k",) + options)
+    opts = ",".join((f"size={size}",) + options)
     done = subprocess.run(["mount", "-t", "tmpfs", "-o", opts, "tmpfs", str(folder)], capture_output=True)
     if done.returncode != 0:
         pytest.skip(f"cannot mount a tmpfs here: {done.stderr.decode(errors='replace').strip()}")
@@ -70,21 +70,25 @@ def test_a_read_only_output_folder_is_bad_input(tmp_path, capsys, command):
 # --------------------------------------------------------------------------
 # a full disk
 # --------------------------------------------------------------------------
-def test_a_full_disk_during_a_run_says_where_the_data_is(tmp_path):
+def test_a_disk_too_full_to_start_a_run_is_bad_input(tmp_path, capsys):
     with tmpfs(tmp_path / "full") as full:
+        rc, out, err = run_cli(capsys, "run", scenario(tmp_path), "-o", full / "run.mcap", "--quiet")
+        assert_one_line_error(rc, out, err, "run.mcap", "kB free", "at least 8 MiB")
+        assert os.listdir(full) == []
+
+
+def test_a_disk_that_fills_during_a_run_leaves_a_finished_file_that_says_why(tmp_path):
+    """The run stops before the disk is full (8 MiB kept), so its file is finished and records why."""
+    with tmpfs(tmp_path / "full", size="12m") as full:
         out = full / "run.mcap"
-        rc, stdout, err = cli("run", scenario(tmp_path, duration="10 s"), "-o", out, "--quiet")
+        rc, stdout, err = cli("run", scenario(tmp_path, duration="60 s"), "-o", out, "--quiet")
         assert rc == 1, err
         assert "Traceback" not in err and len(err.strip().splitlines()) == 1
-        assert "No space left on device" in err
-        kept = sorted(full.glob("run.mcap.*.partial"))
-        if kept:  # the footer could not be written: the message names the unfinished file, which reads back
-            assert str(kept[0]) in err and "incomplete" in err
-            run = read_mcap(kept[0])
-            assert len(run.times) >= 1 and run.status == "incomplete"  # the chunks that fitted
-        else:  # or the file was finished and records why
-            assert read_mcap(out).status == "failed"
-        assert not (full / "run.mcap.lock").exists()
+        assert "the disk is nearly full" in err and f"{out} holds the run up to then and records why" in err
+        run = read_mcap(out)
+        assert run.status == "failed" and "the disk is nearly full" in run.reason
+        assert len(run.times) > 1000  # about 4 MB of the run fitted
+        assert sorted(os.listdir(full)) == ["run.mcap"]  # no partial, no reserve, no lock left
 
 
 def test_a_full_disk_while_writing_a_csv_leaves_nothing_half_written(tmp_path):

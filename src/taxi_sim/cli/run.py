@@ -161,6 +161,16 @@ def _describe(exc: BaseException) -> str:
     return "recursion too deep"
 
 
+def _reads_back(path, status) -> bool:
+    """The finished file reads back with the status it was given (no record cut short before its end)."""
+    from ..mcap_io import read_mcap
+
+    try:
+        return read_mcap(path).status in (status, "failed")
+    except Exception:  # noqa: BLE001 - any reader error means: not cleanly finished
+        return False
+
+
 def _abort(sink, status, reason) -> str:
     """Finish the sink's file as failed/interrupted; the words that say where the run's data is."""
     failure = None
@@ -169,7 +179,10 @@ def _abort(sink, status, reason) -> str:
     except BaseException as exc:  # noqa: BLE001 - a full disk may refuse the footer too
         failure = exc
     if sink.final_path is not None and sink.final_path.exists():
-        return f"{sink.final_path} holds the run up to then and records why"
+        if failure is None and _reads_back(sink.final_path, status):
+            return f"{sink.final_path} holds the run up to then and records why"
+        return (f"{sink.final_path} could not be finished cleanly (a write failed part way); it reads back up to "
+                "the last complete chunk (incomplete: taxi-sim plot reads it)")
     kept = sink.partial_path if sink.partial_path is not None and sink.partial_path.exists() else None
     why = f" ({_describe(failure) if isinstance(failure, OSError) else failure})" if failure is not None else ""
     if kept is not None:
