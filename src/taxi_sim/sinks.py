@@ -74,6 +74,7 @@ class McapSink:
         self.recovered = []
         self._lock_fd = None
         self._reserve = None
+        self._last_room = -1.0
         self._last_flush = 0.0
 
     # -- one run per output file ---------------------------------------------
@@ -186,7 +187,15 @@ class McapSink:
             self.release()
 
     def _check_room(self) -> None:
-        """Stop the run cleanly before the disk fills: a record cut short would hide the file's end."""
+        """Stop the run cleanly before the disk fills: a record cut short would hide the file's end.
+
+        Looked at most every 0.1 s of wall time (a run writes well under the
+        8-MiB margin in that time).
+        """
+        now = time.monotonic()
+        if now - self._last_room < 0.1:
+            return
+        self._last_room = now
         free = _free_bytes(self.partial_path.parent)
         if free is not None and free < MIN_FREE_BYTES:
             raise OSError(errno.ENOSPC, f"the disk is nearly full ({free / 1024:,.0f} kB free, below the "
