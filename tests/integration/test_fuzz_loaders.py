@@ -220,21 +220,23 @@ def test_the_fuzzed_bases_are_valid():
 
 
 # -- found by TAXI_SIM_FUZZ=10: values far outside any real aircraft or runway --------------------------------
-@pytest.mark.xfail(strict=False, reason="gear: the aircraft loader needs ranges on positions (a strut at x = 1e154 m "
-                                        "reaches numpy's least squares, LinAlgError)")
 def test_a_strut_at_an_absurd_position(tmp_path):
     text = (DATA / "tricycle.yaml").read_text().replace("  main-right:\n    x: -2 m", "  main-right:\n    x: 1.3407807929942597e+154")
     (tmp_path / "tire-c130.yaml").write_text((DATA / "tire-c130.yaml").read_text())
     p = tmp_path / "aircraft.yaml"
     p.write_text(text)
     assert "e+154" in text
-    _only_object_or_input_error(load_aircraft, p)
+    with pytest.raises(InputError, match=r"struts\.main-right\.x: .* is outside the accepted -1000 to 1000 m"):
+        load_aircraft(p)
 
 
-@pytest.mark.xfail(strict=False, reason="runway: a feature at x = 8.9e16 in collapses to one x in floating point "
-                                        "(ValueError from the profile)")
 def test_a_bump_at_an_absurd_position(tmp_path):
     p = tmp_path / "runway.yaml"
     p.write_text("length_unit: in\nextent: ['0 m', '500 m']\nfeatures:\n"
                  "  - {type: bump, start: 88653535971860152, length: 6, height: 3}\n")
-    _only_object_or_input_error(load_runway, p)
+    with pytest.raises(InputError, match=r"features\[0\]\.start: 2\.252e\+15 m is beyond the 1,000 km"):
+        load_runway(p)
+    q = tmp_path / "tiny.yaml"   # in range, but too short to keep distinct vertices where it stands
+    q.write_text("features:\n  - {type: bump, start: 999999.9, length: 1e-12, height: 3}\n")
+    with pytest.raises(InputError, match=r"features\[0\]: this feature cannot be built"):
+        load_runway(q)

@@ -13,6 +13,12 @@ from ..schema import REQUIRED, Key, Schema
 from .model import POLYTROPIC_RANGE
 
 
+#: Accepted x and y of any point of the aircraft [m]: a transport is under 100 m long and wide; its datum
+#: may be anywhere within a kilometre of it.
+POSITION_RANGE = (-1000.0, 1000.0)
+_WHY_POSITION = "a point of the aircraft, within a kilometre of its datum"
+
+
 def _polytropic(n):
     lo, hi = POLYTROPIC_RANGE
     if not lo <= n <= hi:
@@ -33,8 +39,8 @@ def _at_most_one(c):
 
 
 POSITION = Schema("aircraft.position", (
-    Key("x", "length", REQUIRED, "x from the datum (forward +)"),
-    Key("y", "length", "0 m", "y from the datum (left +)"),
+    Key("x", "length", REQUIRED, "x from the datum (forward +)", range=POSITION_RANGE, why=_WHY_POSITION),
+    Key("y", "length", "0 m", "y from the datum (left +)", range=POSITION_RANGE, why=_WHY_POSITION),
     Key("z", "length", None, "height (accepted, not used)"),
     Key("description", "text", None, "free text"),
 ), doc="A position `{x, y}`: the CG and each output station.")
@@ -68,8 +74,8 @@ AERO = Schema("aircraft.aero", (
 ))
 
 STRUT = Schema("aircraft.strut", (
-    Key("x", "length", REQUIRED, "attachment x"),
-    Key("y", "length", "0 m", "attachment y"),
+    Key("x", "length", REQUIRED, "attachment x", range=POSITION_RANGE, why=_WHY_POSITION),
+    Key("y", "length", "0 m", "attachment y", range=POSITION_RANGE, why=_WHY_POSITION),
     Key("unsprung_weight", "force", None, "axle, piston, wheels, tires and brakes; one of `unsprung_weight`, "
         "`unsprung_mass`", positive=True),
     Key("unsprung_mass", "mass", None, "the same as a mass", positive=True),
@@ -102,7 +108,8 @@ STRUT = Schema("aircraft.strut", (
 
 WHEEL = Schema("aircraft.wheel", (
     Key("strut", "text", REQUIRED, "the strut it hangs on"),
-    Key("y_offset", "length", "0 m", "lateral position relative to the strut"),
+    Key("y_offset", "length", "0 m", "lateral position relative to the strut", range=(-100.0, 100.0),
+        why="a wheel within 100 m of its strut"),
     Key("tire", "path", REQUIRED, "tire file, relative to the aircraft file's folder"),
     Key("description", "text", None, "free text"),
 ))

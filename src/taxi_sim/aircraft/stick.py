@@ -13,7 +13,7 @@ from ..errors import InputError
 from ..structure import StickModel, solve
 from ..units import to_si
 from ..yamlio import item_line
-from .keys import STRUCTURE
+from .keys import _WHY_POSITION, POSITION_RANGE, STRUCTURE
 from .model import Mode
 
 
@@ -29,7 +29,12 @@ def _rows(sec, key, kinds, what):
         if len(kinds) > 1 and (not isinstance(row, list) or len(row) != len(kinds)):
             raise InputError(f"expected a row [{', '.join(k for k in kinds)}] such as "
                              f"['-10 ft', '4000 lb'], got {row!r}", **here)
-        out.append([to_si(v, k, **here) for v, k in zip(values, kinds)])
+        row_si = [to_si(v, k, **here) for v, k in zip(values, kinds)]
+        for v, k in zip(row_si, kinds):
+            if k == "length" and not POSITION_RANGE[0] <= v <= POSITION_RANGE[1]:
+                raise InputError(f"{v:.4g} m is outside the accepted {POSITION_RANGE[0]:g} to {POSITION_RANGE[1]:g} m "
+                                 f"({_WHY_POSITION})", **here)
+        out.append(row_si)
     return np.array(out, dtype=float)
 
 

@@ -121,7 +121,10 @@ def _parse_profile(sec: Section, ctx: _Context, name: str, extent=None) -> Profi
         parts.append(_parse_points(sec, ctx, name))
     if "features" in sec:
         for feat in sec.sections("features"):
-            parts.append(parse_feature(feat, ctx))
+            try:
+                parts.append(parse_feature(feat, ctx))
+            except ValueError as exc:  # e.g. a feature too short to keep distinct vertices where it stands
+                raise feat.error(None, f"this feature cannot be built: {exc}") from None
     for key in ("csv", "erd"):
         if key in sec:
             parts.append(_measured(sec, ctx, key, name))
@@ -132,7 +135,10 @@ def _parse_profile(sec: Section, ctx: _Context, name: str, extent=None) -> Profi
         where = f"{sec.path!r}" if sec.path else "the runway"
         raise sec.error(None, f"empty profile: {where} needs at least one of 'points' (a list of [x, z]), "
                               f"'features' (a list of {', '.join(FEATURE_TYPES)}), 'csv' or 'erd' (a file)")
-    profile = parts[0] if len(parts) == 1 else superpose(*parts)
+    try:
+        profile = parts[0] if len(parts) == 1 else superpose(*parts)
+    except ValueError as exc:  # parts that are each valid but collapse together (vertices at one x)
+        raise sec.error(None, f"the profile's parts do not add up: {exc}") from None
     profile = profile.renamed(name)
     if "extent" in sec:
         extent = _parse_extent(sec, ctx)

@@ -53,10 +53,10 @@ def _vertex_message(problem, x, z) -> str:
     if kind == "empty":
         return "a profile needs at least one vertex"
     if kind == "nonfinite":
-        return f"vertex {i} is not finite: ({x[i]!r}, {z[i]!r})"
+        return f"vertex {i} is not finite: ({float(x[i])!r}, {float(z[i])!r})"
     if kind == "backwards":
-        return f"x goes backwards at vertex {i}: {x[i]!r} after {x[i - 1]!r}"
-    return f"more than two vertices at x = {x[i]!r} (vertices {i - 2} to {i})"
+        return f"x goes backwards at vertex {i}: {float(x[i])!r} m after {float(x[i - 1])!r} m"
+    return f"more than two vertices at x = {float(x[i])!r} m (vertices {i - 2} to {i})"
 
 
 @dataclass(frozen=True, eq=False)

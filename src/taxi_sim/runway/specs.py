@@ -101,13 +101,22 @@ class _Context:
         return f"{metres / self.factor:g} {self.unit}"
 
 
+#: Largest |coordinate| [m] of a runway position or height: 1,000 km, far past any runway datum, where
+#: doubles are still spaced below a nanometre (so a 1-mm feature keeps its distinct vertices).
+MAX_COORDINATE = 1.0e6
+
+
 def _to_length(value, ctx: _Context, *, file, key, line) -> float:
-    """:func:`to_si` for a length whose bare numbers are in ``length_unit``."""
+    """:func:`to_si` for a length whose bare numbers are in ``length_unit``, within :data:`MAX_COORDINATE`."""
     try:
-        return to_si(value, "length", file=file, key=key, line=line, default_unit=ctx.unit)
+        metres = to_si(value, "length", file=file, key=key, line=line, default_unit=ctx.unit)
     except InputError as exc:
         reason = exc.reason.replace("(a bare number is SI)", f"(a bare number is in length_unit, {ctx.unit})")
         raise InputError(reason, file=exc.file, key=exc.key, line=exc.line) from None
+    if not abs(metres) <= MAX_COORDINATE:
+        raise InputError(f"{metres:.4g} m is beyond the {MAX_COORDINATE / 1000:,.0f} km a runway length or "
+                         f"position may be; expected {_LENGTH_FORM}", file=file, key=key, line=line)
+    return metres
 
 
 def _length(sec: Section, key, ctx: _Context, *, positive=False, nonzero=False, where=None):
