@@ -22,7 +22,12 @@ Usage::
     python benchmarks/sweep_speedup.py --sweep scenarios/sweeps/speedup-12.yaml --variants peaks,mcap
     python benchmarks/sweep_speedup.py --json out/sweep-speedup.json --plot docs/figures/sweep-speedup.png
 
-Timing figures depend on the machine and its load; nothing here is asserted.
+"idle est." is what an idle machine with that many cores would give, from CPU times that do not
+depend on the load: the one-worker run's start-up (its CPU less the cases' CPU) stays serial and
+the cases' CPU splits evenly between the workers. The script also measures how many cores two
+CPU-bound processes get at that moment (2.00 on an idle 2-core machine); the measured wall
+speed-up cannot exceed it. Timing figures depend on the machine and its load; nothing here is
+asserted.
 """
 
 from __future__ import annotations
@@ -59,9 +64,21 @@ def one_run(sweep: Path, out: Path, workers: int, extra: list) -> dict:
     return {"wall_s": wall, "cpu_s": cpu, "case_cpu_s": sum(float(r["cpu_s"]) for r in rows), "cases": len(rows)}
 
 
+_SPIN = "import time\nt = time.perf_counter()\nx = 0\nfor i in range(5_000_000):\n    x += i\nprint(time.perf_counter() - t)\n"
+
+
+def parallelism() -> float:
+    """How many cores two CPU-bound processes get at once now (2.0 on an idle 2-core machine)."""
+    one = float(subprocess.run([sys.executable, "-c", _SPIN], capture_output=True, text=True).stdout)
+    procs = [subprocess.Popen([sys.executable, "-c", _SPIN], stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    both = max(float(p.communicate()[0]) for p in procs)
+    return 2.0 * one / both
+
+
 def measure(sweep: Path, repeats: int, workers=(1, 2), variants=tuple(VARIANTS)) -> dict:
     runs = {(v, w): [] for v in variants for w in workers}
     load_before = os.getloadavg()[0]
+    cores_before = parallelism()
     with tempfile.TemporaryDirectory(prefix="sweep-speedup-") as tmp:
         for k in range(repeats):
             for v in variants:
@@ -78,10 +95,14 @@ def measure(sweep: Path, repeats: int, workers=(1, 2), variants=tuple(VARIANTS))
     for r in rows:
         base = next(b for b in rows if b["variant"] == r["variant"] and b["workers"] == 1)
         r["speedup"] = base["wall_s"] / r["wall_s"]
+        # What an idle machine with w cores would give: the one-worker run is all serial CPU; with w workers
+        # its start-up (process CPU less the cases' CPU) stays serial and the cases' CPU splits w ways.
+        r["idle_estimate"] = base["cpu_s"] / ((base["cpu_s"] - base["case_cpu_s"]) + r["case_cpu_s"] / r["workers"])
     return {"sweep": str(sweep), "repeats": repeats, "rows": rows,
             "machine": {"cpu_count": os.cpu_count(), "python": platform.python_version(),
                         "platform": platform.platform(), "load_average_before": load_before,
-                        "load_average_after": os.getloadavg()[0]}}
+                        "load_average_after": os.getloadavg()[0], "cores_available_before": cores_before,
+                        "cores_available_after": parallelism()}}
 
 
 def table(report) -> str:
@@ -89,11 +110,14 @@ def table(report) -> str:
              f"({report['machine']['cpu_count']} CPUs; 1-min load average {report['machine']['load_average_before']:.2f} "
              f"before, {report['machine']['load_average_after']:.2f} after: other work on the machine skews the "
              "figures)",
+             f"  two CPU-bound processes got {report['machine']['cores_available_before']:.2f} cores before and "
+             f"{report['machine']['cores_available_after']:.2f} after (2.00 on an idle machine): the speed-up cannot "
+             "exceed that",
              f"  {'variant':<8}{'workers':>8}{'cases':>7}{'wall [s]':>10}{'CPU [s]':>10}{'case CPU [s]':>14}"
-             f"{'speed-up':>10}", "  " + "-" * 67]
+             f"{'speed-up':>10}{'idle est.':>11}", "  " + "-" * 78]
     for r in report["rows"]:
         lines.append(f"  {r['variant']:<8}{r['workers']:>8}{r['cases']:>7}{r['wall_s']:>10.2f}{r['cpu_s']:>10.2f}"
-                     f"{r['case_cpu_s']:>14.2f}{r['speedup']:>10.2f}")
+                     f"{r['case_cpu_s']:>14.2f}{r['speedup']:>10.2f}{r['idle_estimate']:>11.2f}")
     return "\n".join(lines)
 
 
