@@ -131,3 +131,30 @@ def test_simplified_profile_is_the_same_surface_within_a_micrometre():
     sx, sz = simplified(cx, cz)
     assert len(sx) > 0.95 * len(cx)
     assert np.abs(np.interp(cx, sx, sz) - cz).max() <= 1e-6
+
+
+def test_the_fused_rhs_calls_the_strut_law_with_the_struts_tire_drag():
+    """Bearing friction needs the drag at the axle: the strut law gets the sum of the strut's tire drag."""
+    import dataclasses
+
+    from taxi_sim.kernels import strut as strut_law
+
+    sc = load_scenario(DATA / "scenario-bump.yaml").with_(runway=ROOT / "runways" / "bump-6x3in.yaml", start_x=99.0)
+    base = build_model(sc)
+    struts = tuple(dataclasses.replace(s, oleo=dataclasses.replace(
+        s.oleo, bearing_friction_coefficient=0.1, bearing_spacing_extended=0.5, axle_below_bearing_extended=0.8))
+        for s in base.aircraft.struts)
+    model = build_model(sc, aircraft=dataclasses.replace(base.aircraft, struts=struts))
+    tr = trim(model)
+    P = compiled.pack(model)
+    y = np.concatenate([tr.position, rng.normal(0, 0.2, model.n)])
+    acc, w, s = compiled.evaluate(P, [1.02 / model.speed], y)  # the nose tires on the bump at x = 100 m
+    drag = s[0, airframe.R_TIRE_DRAG]
+    np.testing.assert_allclose(drag, w[0, 1] @ model.wheel_to_strut, rtol=1e-12)
+    assert np.abs(drag).max() > 0
+    out = np.empty(strut_law.N_OUT)
+    for i in range(model.n_struts):
+        total = strut_law.strut_force(i, s[0, airframe.R_STROKE, i], s[0, airframe.R_STROKE_RATE, i], drag[i],
+                                      model.SP, model.PIN, True, out)
+        assert total == s[0, airframe.R_FORCE, i]
+        assert out[strut_law.FRICTION] == s[0, airframe.R_FRICTION, i]

@@ -7,7 +7,6 @@ import numpy as np
 from ..peaks import CRITERION_G, CRITERION_SOURCE
 from ..units import display
 
-COMFORT_G = CRITERION_G
 
 
 def _force(v, units):
