@@ -191,6 +191,23 @@ def pneumatic_kernel(px, pz, xs, zs, R0, rb, area_scale, volume_scale, force_sca
 
 
 @njit(cache=True, inline="always")
+def spring_load(d, nodes_d, nodes_f, slopes):
+    """The spring model's load-deflection table: vertical load [N] at deflection d (0 without contact)."""
+    seg = 0
+    for m in range(1, nodes_d.shape[0] - 1):
+        if d >= nodes_d[m]:
+            seg = m
+    return nodes_f[seg] + slopes[seg] * (d - nodes_d[seg]) if d > 0.0 else 0.0
+
+
+@njit(cache=True)
+def spring_curve(d, nodes_d, nodes_f, slopes, out):
+    """spring_load of wheel w at deflection d[w] into out[w] (tables of shape (n, k))."""
+    for w in range(d.shape[0]):
+        out[w] = spring_load(d[w], nodes_d[w], nodes_f[w], slopes[w])
+
+
+@njit(cache=True, inline="always")
 def spring_one(px, pz, x_s, z_s, r0, nodes_d, nodes_f, slopes):
     """One wheel of the point-contact spring model; returns the N_ROWS values."""
     last = px.shape[0] - 2
@@ -202,11 +219,7 @@ def spring_one(px, pz, x_s, z_s, r0, nodes_d, nodes_f, slopes):
     slope = (pz[i + 1] - z0) / (px[i + 1] - x0)
     ground = z0 + slope * (x_s - x0)
     d = r0 - (z_s - ground)
-    seg = 0
-    for m in range(1, k - 1):
-        if d >= nodes_d[m]:
-            seg = m
-    load = nodes_f[seg] + slopes[seg] * (d - nodes_d[seg]) if d > 0.0 else 0.0
+    load = spring_load(d, nodes_d, nodes_f, slopes)
     return (load, load * slope, math.nan, math.nan, math.nan, math.nan, 0.0, 0.0, d,
             1.0 if d > 0.0 else 0.0, 1.0 if ground > z_s else 0.0)
 

@@ -130,14 +130,16 @@ class SpringTireSet:
 
     def curve(self, deflection):
         """Table look-up: load of each wheel at its deflection (any number of them for a set of one tire)."""
-        deflection = np.asarray(deflection, dtype=float)
-        tires = self if len(deflection) == len(self.tires) else None
-        if tires is None:
-            if len(self.tires) != 1:
-                raise ValueError(f"{len(deflection)} deflections for {len(self.tires)} tires")
-            tires = SpringTireSet(self.tires * len(deflection))
-        flat = np.array([-1.0, 1.0]), np.zeros(2)
-        return tires.evaluate(*flat, np.zeros(len(deflection)), tires.outside_radius - deflection).vertical
+        deflection = np.ascontiguousarray(deflection, dtype=float)
+        if len(deflection) == len(self.tires):
+            d, f, s = self.nodes_d, self.nodes_f, self.slopes
+        elif len(self.tires) == 1:
+            d, f, s = (np.repeat(a[:1], len(deflection), 0) for a in (self.nodes_d, self.nodes_f, self.slopes))
+        else:
+            raise ValueError(f"{len(deflection)} deflections for {len(self.tires)} tires")
+        out = np.empty(len(deflection))
+        kernels.spring_curve(deflection, np.ascontiguousarray(d), np.ascontiguousarray(f), np.ascontiguousarray(s), out)
+        return out
 
     def evaluate(self, profile_x, profile_z, axle_x, axle_z) -> TireLoads:
         """Loads of every wheel: deflection at the point under the axle, drag = load x slope."""
