@@ -49,13 +49,15 @@ def run_summary(result, output_path=None, units: str = "us") -> str:
     else:
         lines.append(f"Exceedances of {crit:g} g ({CRITERION_SOURCE}) at pilot and cg: none")
     lines.append("")
-    head = f"{'Strut':<14}{'peak vertical':>16}{'static':>16}{'peak |drag|':>14}{'stroke min .. max':>24}  events"
+    head = (f"{'Strut (+ = up)':<14}{'peak vertical':>16}{'t [s]':>8}{'nose x':>12}{'static':>16}{'peak |drag|':>14}"
+            f"{'stroke min .. max':>24}  events")
     lines.append(head)
     for i, s in enumerate(m.strut_names):
         d = pk["struts"][s]
         ev = [e for e, on in (("strut bottomed", d["bottomed"]), ("topped out", d["topped_out"])) if on]
         static = tr.tire_vertical[m.wheel_strut == i].sum()
-        lines.append(f"  {s:<12}{_force(d['max_vertical_N'], units):>16}{_force(static, units):>16}"
+        lines.append(f"  {s:<12}{_force(d['max_vertical_N'], units):>16}{d['max_vertical_N_t_s']:>8.3f}"
+                     f"{_len(d['max_vertical_N_x_m'], units):>12}{_force(static, units):>16}"
                      f"{_force(d['max_abs_drag_N'], units):>14}"
                      f"{_len(d['min_stroke_m'], units) + ' .. ' + _len(d['max_stroke_m'], units):>24}  "
                      f"{', '.join(ev) or '-'}")
