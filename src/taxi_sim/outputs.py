@@ -12,7 +12,7 @@ import numpy as np
 
 from .compiled import evaluate
 from .kernels import tire as kt
-from .signals import expand, ident, topic_fields  # noqa: F401  (topic_fields: the writer's interface)
+from .signals import SIGNALS, expand, ident, topic_fields  # noqa: F401  (topic_fields: the writer's interface)
 
 
 class Batch:
@@ -64,5 +64,4 @@ def assemble(model, trim_position, t, Y, acc, wheel, strut):
 _ident = ident  # compatibility
 
 #: Field name -> description (compatibility for sinks; signals.describe(topic, field) is the interface).
-DESCRIPTIONS = {s.name: s.description for s in __import__("taxi_sim.signals", fromlist=["SIGNALS"]).SIGNALS
-                if "{" not in s.name}
+DESCRIPTIONS = {s.name: s.description for s in SIGNALS if "{" not in s.name}

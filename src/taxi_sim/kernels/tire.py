@@ -211,7 +211,6 @@ def spring_curve(d, nodes_d, nodes_f, slopes, out):
 def spring_one(px, pz, x_s, z_s, r0, nodes_d, nodes_f, slopes):
     """One wheel of the point-contact spring model; returns the N_ROWS values."""
     last = px.shape[0] - 2
-    k = nodes_d.shape[0]
     i = np.searchsorted(px, x_s, side="right") - 1
     i = min(max(i, 0), last)
     x0 = px[i]
