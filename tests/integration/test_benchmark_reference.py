@@ -37,10 +37,12 @@ def _sampled_peaks(r):
     return stations, struts, wheels
 
 
-#: Cases that do not reproduce 0.1 to the last bits: the parked tire deflection (rigging) and the trim
-#: now solve the compiled kernels instead of the numpy forms, rounding-level differences that the
-#: adaptive stepper turns into a few steps more or fewer (measured: steps within 0.5 %, peaks within
-#: 2e-5).  Left visible as expected failures until the reference is regenerated on purpose.
+#: Cases that do not reproduce 0.1 to the last bits: the parked tire deflection and the spring
+#: model's four-part fit now use the compiled tire kernel instead of the numpy forms, trim solves the
+#: compiled forces, and the strut law computes its orifice coefficient per call (gear workstream):
+#: rounding-level differences that the adaptive stepper turns into a few steps more or fewer
+#: (measured after merging main: steps within 2.2 %, sampled peaks within 1.3e-4 relative).  Left
+#: visible as expected failures until the reference is regenerated on purpose.
 ROUNDING = {"ramp/spring", "spalls-pair/pneumatic", "spalls-pair/spring", "spalls-six/pneumatic",
             "spalls-six/spring"}
 
