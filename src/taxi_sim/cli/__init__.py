@@ -26,7 +26,7 @@ import sys
 import warnings
 
 from .. import __version__
-from .common import Parser, prepare_argv
+from .common import Parser
 from .errors import run_guarded
 
 #: The command modules, in the order of ``taxi-sim --help``.
@@ -54,9 +54,17 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """Run ``taxi-sim argv``; the exit status (0 ok, 1 failed run, 2 bad input, 128+N signal)."""
-    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:  # Ctrl-C while the modules load, before a command's own handling
+        print("\ntaxi-sim: interrupted", file=sys.stderr)
+        return 130
+
+
+def _main(argv) -> int:
+    argv = [str(a) for a in (sys.argv[1:] if argv is None else argv)]
     parser = build_parser()
-    args = parser.parse_args(prepare_argv(argv))
+    args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2

@@ -30,11 +30,6 @@ class Parser(argparse.ArgumentParser):
         self._negative_number_matcher = NEGATIVE_QUANTITY
 
 
-def prepare_argv(argv):
-    """The argument words as given (hook for rewriting; the :class:`Parser` handles negatives)."""
-    return [str(a) for a in argv]
-
-
 #: Kinds whose bare numbers are noted on stderr: the SI unit is one of several a person may mean.
 _NOTE_BARE = {"length": "metres", "force": "newtons", "pressure": "pascals", "speed": "m/s", "mass": "kilograms"}
 
