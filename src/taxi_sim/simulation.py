@@ -153,7 +153,9 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         ``status`` is 'failed' with ``reason`` when the run stopped on a
         fault (the sinks are finished either way); KeyboardInterrupt finishes
         the sinks as 'interrupted' and is re-raised; any other exception
-        finishes them as 'failed' with its text and is re-raised.
+        finishes them as 'failed' with its text and is re-raised (an OSError,
+        such as a full disk, is left to the caller: ``sink.abort``, since
+        finishing would write to the failing file).
     """
     from .peaks import CRITERION_G, Exceedances
 
@@ -247,7 +249,8 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         stats["t_end_s"] = min(stats["t_end_s"], float(fault.time))
     pk = _peaks(model, stepper, events)
     ex = exceed.finish()
-    finish_sinks({"stats": stats, "peaks": pk, "exceedances": ex, "criterion_g": crit})
+    if not isinstance(error, OSError):  # an OS error (full disk) is the sink's own: its caller aborts it
+        finish_sinks({"stats": stats, "peaks": pk, "exceedances": ex, "criterion_g": crit})
     if error is not None:
         raise error
     times, outs = _concat(kept, kept_t)
@@ -303,7 +306,8 @@ class CompiledStepper:
         self.counts = np.zeros(dopri.N_COUNTS, dtype=np.int64)
         self.t = 0.0
         _, nq = q_offsets(len(model.station_names), model.n_struts, model.n_wheels)
-        self.V = np.zeros((5, nq))
+        self.V = np.zeros((7, nq))
+        self.y_prev, self.K_prev, self.h_prev = np.zeros(len(y0)), np.zeros((7, len(y0))), np.zeros(1)
         self.pk_val = np.full((2, nq), -np.inf)
         self.pk_t = np.zeros((2, nq))
         self.pk_aux = np.zeros((2, nq))
@@ -344,7 +348,7 @@ class CompiledStepper:
                 t, self.y, self.f, h, self.duration, sc.rtol, sc.atol, self.max_step, self.P, self.rate, k,
                 self.n_samples, Y, T, self.CHUNK_SAMPLES, steps, self.counts, self.wbuf, self.sbuf, self.K,
                 d.DP_A, d.DP_B, d.DP_C, d.DP_E, d.DP_P, self.V, self.pk_val, self.pk_t, self.pk_aux, self.qtol,
-                self.judge, self.trace)
+                self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev)
             took = time.perf_counter() - w0
             # aim at chunks of a tenth of the progress interval
             steps = int(min(max(steps * (0.1 * PROGRESS_INTERVAL) / max(took, 1e-6), 1), self.CHUNK_STEPS * 50))
