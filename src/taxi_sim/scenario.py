@@ -79,9 +79,10 @@ OUTPUT = Schema("scenario.output", (
 ), doc="Where the time history goes and how densely it is sampled.")
 
 SOLVER = Schema("scenario.solver", (
-    Key("rtol", "number", DEFAULT_RTOL, f"RK45 relative tolerance, {MIN_RTOL:.2g} (100 x machine epsilon) to "
+    Key("rtol", "number", DEFAULT_RTOL, "relative tolerance of the Dormand-Prince 5(4) stepper (scipy RK45's method), "
+        f"{MIN_RTOL:.2g} (100 x machine epsilon) to "
         f"below {MAX_RTOL:g}"),
-    Key("atol", "number", DEFAULT_ATOL, "RK45 absolute tolerance (states in m, rad, m/s, rad/s)",
+    Key("atol", "number", DEFAULT_ATOL, "absolute tolerance of the stepper (states in m, rad, m/s, rad/s)",
         positive=True, range=ATOL_RANGE, why="round-off of metre-sized states to a millimetre"),
     Key("max_step", "time", None, "an upper bound on the step (at least 1 µs); the run always bounds it further "
         "so that no feature shorter than the footprint can be stepped over", positive=True, check=_max_step),

@@ -207,10 +207,12 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
                     xa, xb, xc, fa, fb, fc = 0.0, PEAK_THETA[1], PEAK_THETA[2], s * V[0, k], s * V[1, k], s * V[2, k]
             bracketed = fb >= fa and fb >= fc and xa < xb < xc  # an interior extreme: golden sections may go on
             for it in range(REFINE_STEPS if bracketed else 2):
+                parabolic = False
                 if it < 2:  # parabolic steps first (smooth extremes), then golden sections (kinks)
                     xv = _vertex(xa, fa, xb, fb, xc, fc)
                     if not (xv > xa and xv < xc) or abs(xv - xb) < 1e-6:
                         xv = math.nan
+                    parabolic = math.isfinite(xv)
                 if it >= 2 or not math.isfinite(xv):
                     if not bracketed or xc - xa < REFINE_WIDTH:
                         break
@@ -222,6 +224,8 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
                 _evaluate_point(tv, yq, P, acc, wbuf, sbuf, Q, R, counts)
                 n_trace = record(tv, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace)
                 fv = s * Q[k]
+                # a parabolic step that lands within qtol above the best point has found a smooth extreme
+                converged = parabolic and fb <= fv <= fb + qtol[k]
                 # keep the best point and its two neighbours
                 if xv < xb:
                     if fv >= fb:
@@ -233,6 +237,8 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
                         xa, fa, xb, fb = xb, fb, xv, fv
                     else:
                         xc, fc = xv, fv
+                if converged:
+                    break
     for k in range(nq):
         V[0, k] = Q_end[k]
         V[5, k] = pk_val[0, k] - prev[0, k]
