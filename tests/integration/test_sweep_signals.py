@@ -1,6 +1,6 @@
 """SIGTERM and SIGINT to `taxi-sim sweep --workers 2`: no process left, finished cases kept, a valid table.
 
-The sweep (12 cases of the test tricycle over the 6 x 3-in bump, 1 s each at 200 Hz) runs in a
+The sweep (24 cases of the test tricycle over the 6 x 3-in bump, 4 s each at 500 Hz) runs in a
 subprocess; once two case records exist the signal goes to the sweep's process only (as `kill`
 sends it) and the test checks: exit status 128 + N; every process the sweep had started
 (the worker and multiprocessing's resource tracker) has ended; every record in cases/ is a
@@ -23,7 +23,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "tests" / "data" / "scenario-bump.yaml"
-SPEEDS = ", ".join(f"'{v} kn'" for v in range(40, 100, 5))
+SPEED_KN = range(30, 102, 3)  # 24 cases
+SPEEDS = ", ".join(f"'{v} kn'" for v in SPEED_KN)
 
 
 def _children(pid: int) -> set[int]:
@@ -55,8 +56,8 @@ def _alive(pid: int) -> bool:
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_signal_stops_workers_keeps_cases_and_says_how_to_resume(tmp_path, signum):
     sweep = tmp_path / "signals.yaml"
-    sweep.write_text(f"base: {BASE.as_posix()}\naxes:\n  speed: [{SPEEDS}]\nstart_x: 95 m\nduration: 1 s\n"
-                     "output: {rate: 200 Hz}\n", encoding="utf-8")
+    sweep.write_text(f"base: {BASE.as_posix()}\naxes:\n  speed: [{SPEEDS}]\nstart_x: 95 m\nduration: 4 s\n"
+                     "output: {rate: 500 Hz}\n", encoding="utf-8")
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "taxi_sim.cli", "sweep", str(sweep), "--out", str(out), "--workers", "2"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -88,11 +89,12 @@ def test_signal_stops_workers_keeps_cases_and_says_how_to_resume(tmp_path, signu
     with open(out / "results.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     assert {r["case_id"] for r in rows} == finished and all(r["status"] == "ok" for r in rows)
-    assert f"{len(finished)} of 12 cases finished" in stderr
+    n = len(SPEED_KN)
+    assert f"{len(finished)} of {n} cases finished" in stderr
     # resuming runs only the cases left
     rerun = subprocess.run(cmd + ["--workers", "1"], capture_output=True, text=True, timeout=300)
     assert rerun.returncode == 0, rerun.stderr
-    assert f"{12 - len(finished)} run now, {len(finished)} done before" in rerun.stdout
+    assert f"{n - len(finished)} run now, {len(finished)} done before" in rerun.stdout
     with open(out / "results.csv", newline="") as f:
-        assert len(list(csv.DictReader(f))) == 12
+        assert len(list(csv.DictReader(f))) == n
     assert os.path.getsize(out / "results.csv") > 100
