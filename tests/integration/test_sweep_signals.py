@@ -53,14 +53,17 @@ def _alive(pid: int) -> bool:
 
 
 @pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="needs Linux /proc")
-@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
-def test_signal_stops_workers_keeps_cases_and_says_how_to_resume(tmp_path, signum):
+@pytest.mark.parametrize("signum, start", [(signal.SIGTERM, "fork"), (signal.SIGINT, "fork"),
+                                           (signal.SIGTERM, "spawn")],
+                         ids=["SIGTERM", "SIGINT", "SIGTERM-spawned-workers"])
+def test_signal_stops_workers_keeps_cases_and_says_how_to_resume(tmp_path, signum, start):
     sweep = tmp_path / "signals.yaml"
     sweep.write_text(f"base: {BASE.as_posix()}\naxes:\n  speed: [{SPEEDS}]\nstart_x: 95 m\nduration: 4 s\n"
                      "output: {rate: 500 Hz}\n", encoding="utf-8")
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "taxi_sim.cli", "sweep", str(sweep), "--out", str(out), "--workers", "2"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    env = {**os.environ, "TAXI_SIM_SWEEP_START": start}  # spawned workers bring multiprocessing's resource tracker
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     seen: set[int] = set()
     try:
         deadline = time.monotonic() + 120
