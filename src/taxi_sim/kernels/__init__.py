@@ -3,7 +3,15 @@
 Each submodule holds one component's equations as plain-float functions; the
 right-hand side, trim, output sampling and the single-component commands
 (excursion, load-deflection, drop-test) all call these.
+
+numba's on-disk cache (``cache=True``) checks only the source file of each
+function, not of the functions it calls in other modules: after an edit of
+``strut.py`` the cached right-hand side of ``airframe.py`` would still hold
+the old strut law.  :func:`_cache_dir` therefore keys the whole folder's cache on a hash of
+every kernel source.
 """
+
+from __future__ import annotations
 
 import hashlib
 import os
