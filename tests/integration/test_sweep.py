@@ -75,8 +75,6 @@ def test_same_rows_with_one_worker_two_workers_and_dask(tmp_path, capsys, cluste
     assert len(workers) >= 1 and all(w.split(":")[-1].isdigit() for w in workers)
 
 
-@pytest.mark.xfail(reason="issue 12.1: a start past the profile's end is level ground now, so this case no longer "
-                          "fails; the sweep owner picks another case that fails at build time", strict=False)
 def test_a_failing_case_does_not_stop_the_others(tmp_path, capsys):
     # the first case is so fast that the taxi lift exceeds the weight: bad input for that case only
     path = tmp_path / "fail.yaml"

@@ -19,10 +19,10 @@ aircraft values by key path).
 
 from .case import ENVELOPE_BIN_M, run_case
 from .fileformat import Axis, Case, Sweep, load_sweep
-from .overrides import AERO_KEYS, MASS_KEYS, STRUT_KEYS, apply_overrides
+from .overrides import apply_overrides
 from .results import TAIL_COLUMNS, TEXT_COLUMNS, columns, read_results, write_results
 from .runners import SweepOutcome, run_sweep
 
-__all__ = ["AERO_KEYS", "Axis", "Case", "ENVELOPE_BIN_M", "MASS_KEYS", "STRUT_KEYS", "Sweep", "SweepOutcome",
+__all__ = ["Axis", "Case", "ENVELOPE_BIN_M", "Sweep", "SweepOutcome",
            "TAIL_COLUMNS", "TEXT_COLUMNS", "apply_overrides", "columns", "load_sweep", "read_results", "run_case",
            "run_sweep", "write_results"]

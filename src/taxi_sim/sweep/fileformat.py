@@ -15,7 +15,7 @@ from ..errors import InputError
 from ..scenario import TIRE_MODELS, load_scenario
 from ..units import to_si
 from ..yamlio import Section, item_line, load_yaml
-from .overrides import NONNEGATIVE, SIGNED, apply_overrides, override_kind
+from .overrides import apply_overrides
 
 #: Short SI unit of each kind, for CSV column names.
 COLUMN_UNITS = {"length": "m", "force": "N", "mass": "kg", "inertia": "kg_m2", "area": "m2", "volume": "m3",
@@ -177,19 +177,42 @@ def _axis(axes: Section, key: str, aircraft) -> Axis:
                                  key=f"{where}[{i}]", line=item_line(items, i) or axes.line(key))
         return Axis(key, tuple(items), tuple(items))
     if key.startswith("aircraft."):
-        kind = override_kind(key, aircraft, axes)
-        values, labels = _quantities(axes, key, kind)
-        name = key.rsplit(".", 1)[-1]
-        bad = [v for v in values if (name not in SIGNED and (v < 0 or (v == 0 and name not in NONNEGATIVE)))]
-        if bad:
-            raise axes.error(key, f"must be {'non-negative' if name in NONNEGATIVE else 'greater than zero'}, "
-                                  f"got {bad[0]!r} (SI)")
-        return Axis(key, values, labels, kind)
+        k = _override_key(axes, key, aircraft)
+        values, labels = _quantities(axes, key, k.kind)
+        for v in values:
+            reason = ("must be greater than zero" if k.positive and not v > 0 else
+                      "must not be negative" if k.nonnegative and v < 0 else k.refuse(v))
+            if reason:
+                raise axes.error(key, f"{reason}, got {v!r} (SI)")
+        return Axis(key, values, labels, k.kind)
     known = list(SCENARIO_AXES) + ["runway", "tire_model", "aircraft.mass.gross_weight", "aircraft.mass.cg.x"]
     close = difflib.get_close_matches(key, known, n=1, cutoff=0.5)
     hint = f"; did you mean {close[0]!r}?" if close else \
         "; axes are speed, start_x, runway, tire_model and aircraft.<key path> (aircraft.mass.gross_weight, ...)"
     raise axes.error(key, f"unknown axis {key!r}{hint}")
+
+
+#: Key kinds a sweep axis cannot vary (not a single number).
+_NOT_NUMBERS = ("text", "boolean", "path", "mapping", "named", "list", "any")
+#: Mass keys that a ``structure:`` section of the aircraft decides (its node masses).
+_FROM_STRUCTURE = ("mass", "gross_weight", "cg", "pitch_inertia", "roll_inertia")
+
+
+def _override_key(axes: Section, key: str, aircraft):
+    """The aircraft schema's Key for an ``aircraft.<path>`` axis (taxi_sim.schema.aircraft_overrides)."""
+    from ..schema import aircraft_overrides, override_key
+
+    path = key[len("aircraft."):]
+    try:
+        k = override_key(aircraft_overrides(), path, {"struts": [s.name for s in aircraft.struts]})
+    except LookupError as exc:
+        raise axes.error(key, f"the aircraft {aircraft.name!r} has no value {key!r}: {exc}") from None
+    if k.kind in _NOT_NUMBERS or k.name == "description":
+        raise axes.error(key, f"{key!r} is {k.describe()}, not a number a sweep can vary")
+    if aircraft.structure is not None and path.split(".")[0] == "mass" and path.split(".")[1] in _FROM_STRUCTURE:
+        raise axes.error(key, f"the aircraft {aircraft.name!r} takes its mass, CG and inertias from its structure: "
+                              "section (the node masses); sweep a copy of the aircraft file instead")
+    return k
 
 
 def _items(axes: Section, key: str) -> list:

@@ -1,58 +1,16 @@
-"""Aircraft values a sweep may override, by key path, and applying them to an aircraft."""
+"""Applying a sweep's aircraft overrides to an aircraft.
+
+Which values may be overridden, their kinds and rules, come from the aircraft's own schemas
+(:func:`taxi_sim.schema.aircraft_overrides`, read in :mod:`.fileformat`).
+"""
 
 from __future__ import annotations
 
-import difflib
 import fnmatch
 from dataclasses import replace
 
 from ..aircraft import G0
 from ..errors import InputError
-from ..yamlio import Section
-
-#: Aircraft values a sweep may override, by key path below ``aircraft.``, and their kind.
-MASS_KEYS = {"gross_weight": "force", "mass": "mass", "cg.x": "length", "cg.y": "length",
-             "cg_height": "length", "pitch_inertia": "inertia", "roll_inertia": "inertia"}
-AERO_KEYS = {"air_density": "density", "wing_area": "area", "mean_chord": "length",
-             "lift_coefficient": "dimensionless", "pitching_moment_coefficient": "dimensionless",
-             "pitch_damping_coefficient": "dimensionless"}
-STRUT_KEYS = {"x": "length", "y": "length", "unsprung_weight": "force", "unsprung_mass": "mass",
-              "stroke": "length", "piston_area": "area", "air_volume_extended": "volume",
-              "air_pressure_extended": "pressure", "polytropic_exponent": "dimensionless",
-              "hydraulic_area": "area", "orifice_area": "area", "rebound_orifice_area": "area",
-              "discharge_coefficient": "dimensionless", "oil_density": "density", "seal_friction": "force",
-              "stop_stiffness": "stiffness"}
-#: Keys whose value may be negative (positions, signed coefficients) or zero.
-SIGNED = {"cg.x", "cg.y", "x", "y", "lift_coefficient", "pitching_moment_coefficient",
-          "pitch_damping_coefficient"}
-NONNEGATIVE = {"wing_area", "mean_chord", "hydraulic_area", "seal_friction"}
-
-
-def override_paths(aircraft) -> list[str]:
-    paths = [f"aircraft.mass.{k}" for k in MASS_KEYS] + [f"aircraft.aero.{k}" for k in AERO_KEYS]
-    return paths + [f"aircraft.struts.{s.name}.{k}" for s in aircraft.struts for k in STRUT_KEYS]
-
-
-def override_kind(key: str, aircraft, sec: Section) -> str:
-    """The kind of an aircraft key path; InputError with a did-you-mean when it does not exist."""
-    parts = key.split(".")
-    kind = None
-    if parts[1:2] == ["mass"]:
-        kind = MASS_KEYS.get(".".join(parts[2:]))
-    elif parts[1:2] == ["aero"] and len(parts) == 3:
-        kind = AERO_KEYS.get(parts[2])
-    elif parts[1:2] == ["struts"] and len(parts) >= 4:
-        pattern = ".".join(parts[2:-1])
-        if parts[-1] in STRUT_KEYS and any(fnmatch.fnmatchcase(s.name, pattern) for s in aircraft.struts):
-            kind = STRUT_KEYS[parts[-1]]
-    if kind is None:
-        close = difflib.get_close_matches(key, override_paths(aircraft), n=1, cutoff=0.6)
-        hint = f"; did you mean {close[0]!r}?" if close else \
-            ("; overridable: aircraft.mass.<key>, aircraft.aero.<key>, aircraft.struts.<name or glob>.<key> "
-             "(see docs/sweeps.md)")
-        raise sec.error(key, f"the aircraft {aircraft.name!r} has no value {key!r}{hint}")
-    return kind
-
 
 def apply_overrides(aircraft, overrides):
     """The aircraft with values replaced (``dataclasses.replace``), SI.
