@@ -117,9 +117,9 @@ def build_sets(tire_params, n: int):
 
 def kernel_note() -> str:
     try:
-        from taxi_sim.tire import kernels
+        from taxi_sim.kernels import tire as kernels
     except ImportError:
-        return "numpy kernels only (no taxi_sim.tire.kernels)"
+        return "numpy kernels only (no taxi_sim.kernels.tire)"
     if getattr(kernels, "ENABLED", False):
         return "compiled kernels enabled (numba)"
     return "compiled kernels present but disabled (TAXI_SIM_JIT=0 or numba missing): '(compiled)' rows use numpy"

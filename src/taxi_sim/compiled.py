@@ -12,9 +12,8 @@ import numpy as np
 
 from .kernels import airframe, dopri
 from .kernels import strut as strut_law
-from .kernels.airframe import N_STRUT_ROWS, N_WHEEL_ROWS, STRUT_ROWS  # noqa: F401
-from .kernels.dopri import DP_A, DP_B, DP_C, DP_E, DP_P  # noqa: F401
-from .kernels.tire import N_ROWS, level_ends  # noqa: F401
+from .kernels.airframe import N_STRUT_ROWS, N_WHEEL_ROWS
+from .kernels.tire import level_ends
 
 ENABLED = True
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from .compiled import evaluate
 from .kernels import tire as kt
-from .signals import SIGNALS, expand, ident, topic_fields  # noqa: F401  (topic_fields: the writer's interface)
+from .signals import SIGNALS, expand, ident
 
 
 class Batch:

@@ -20,7 +20,8 @@ from .aircraft import Aircraft, load_aircraft
 from .errors import SimulationError, TaxiSimError
 from .history import TimeHistory
 from .model import AircraftModel
-from .outputs import assemble, topic_fields
+from .outputs import assemble
+from .signals import topic_fields
 from .runway import Runway, load_runway
 from .scenario import Scenario
 from .trim import Trim, trim

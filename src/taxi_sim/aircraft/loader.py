@@ -61,7 +61,7 @@ def _mass(sec, structured: bool, has_wing: bool):
         owned = ["gross_weight", "mass", "cg", "pitch_inertia"] + (["roll_inertia"] if has_wing else [])
         for key in owned:
             if key in m:
-                raise m.error(key, f"comes from the structure section (the node masses are the airframe's mass, "
+                raise m.error(key, "comes from the structure section (the node masses are the airframe's mass, "
                                    "CG and inertias; the struts add their unsprung masses): remove it, or give "
                                    "modes by hand instead of structure")
         if not has_wing and d["roll_inertia"] is None:

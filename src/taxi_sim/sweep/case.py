@@ -79,7 +79,7 @@ def run_case(case: Case, mcap_dir: str | None = None, progress=None) -> dict:
             sink = McapSink(Path(mcap_dir) / f"{case.id}.mcap")
         result = simulate(sc, model=model, sinks=[sink] if sink else [], keep=False, progress=progress)
         row.update(status=result.status, error=result.reason)
-        row.update(_peak_columns(result, aircraft))
+        row.update(_peak_columns(result))
         envelope = _envelope(result)
     except Exception as exc:  # noqa: BLE001 - a case's error is recorded, the sweep goes on
         if sink is not None and isinstance(exc, SimulationError):
@@ -123,29 +123,13 @@ def _envelope(result) -> dict | None:
     return out or None
 
 
-def _peak_columns(result, aircraft) -> dict:
-    """The sweep's columns of a run: per gear (the sweep's own summary), then
-    ``taxi_sim.peaks.sweep_columns`` (every station, strut and wheel peak, from the signal table),
-    then the solver figures."""
+def _peak_columns(result) -> dict:
+    """The sweep's columns of a run: ``taxi_sim.peaks.sweep_columns`` (per gear, every station, strut
+    and wheel peak, from the signal table), then the solver figures."""
     from ..peaks import sweep_columns
 
-    p, m, st = result.peaks, result.model, result.stats
-    static = {n: float(result.trim.tire_vertical[m.wheel_strut == i].sum()) for i, n in enumerate(m.strut_names)}
-    cols = {}
-    nose = aircraft.nose_strut.name
-    mains = [s.name for s in aircraft.struts if s.name != nose]
-    for gear, names in (("nose_gear", [nose]), ("main_gear", mains)):
-        if names:  # over the gear's struts: the largest peak (and which strut), static load and drag
-            top = max(names, key=lambda n: p["struts"][n]["max_vertical_N"])
-            cols.update({f"{gear}.strut": top, f"{gear}.max_vertical_N": p["struts"][top]["max_vertical_N"],
-                         f"{gear}.static_vertical_N": max(static[n] for n in names),
-                         f"{gear}.max_abs_drag_N": max(p["struts"][n]["max_abs_drag_N"] for n in names)})
-    cols["any_strut_bottomed"] = any(d["bottomed"] for d in p["struts"].values())
-    cols["any_tire_bottomed"] = any(d["tire_bottomed"] for d in p["wheels"].values())
-    cols["any_wheel_hop"] = any(d["hop"] for d in p["wheels"].values())
-    cols.update(sweep_columns(result))
-    for name in p["struts"]:
-        cols[f"strut.{name}.static_vertical_N"] = static[name]
+    st = result.stats
+    cols = sweep_columns(result)
     cols.update(sim_cpu_s=st["cpu_s"] + st["trim_cpu_s"], wall_s=st["wall_s"], steps=st["steps"],
                 t_end_s=st["t_end_s"])
     return cols
