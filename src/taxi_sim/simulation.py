@@ -168,6 +168,10 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         raise ValueError(f"integrator must be 'compiled' or a stepper class, not {integrator!r}")
     wall0 = time.perf_counter()
     model = model or build_model(scenario, tire_model)
+    c_load = time.process_time()
+    if stepper_class is CompiledStepper:
+        _load_compiled(model, scenario)
+    load_cpu = time.process_time() - c_load
     cpu0 = time.process_time()
     tr = trim(model)
     cpu_trim = time.process_time() - cpu0
@@ -245,7 +249,7 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
     cpu1 = locals().get("cpu1", time.process_time())
     setup = locals().get("setup", 0.0)
     stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu)
-    stats["setup_cpu_s"] = setup
+    stats["setup_cpu_s"] = setup + load_cpu
     if fault is not None and getattr(fault, "time", None) is not None:
         stats["t_end_s"] = min(stats["t_end_s"], float(fault.time))
     pk = _peaks(model, stepper, events)
@@ -371,6 +375,24 @@ class CompiledStepper:
     def counts_(self):
         d = self.d
         return int(self.counts[d.C_STEPS]), int(self.counts[d.C_EVALS]), int(self.counts[d.C_TIRE_CALLS])
+
+
+def _load_compiled(model, scenario) -> None:
+    """Run every compiled function once on this model (a few steps from the parked state).
+
+    Loads numba's cached machine code, or compiles it on the first run after an
+    install, before the clocks of trim and simulation start, so that the
+    summary reports that cost as "loading the compiled code" and not as physics.
+    """
+    n = model.n
+    y0 = np.concatenate([model.parked_position, np.zeros(n)])
+    warm = CompiledStepper(model, None, y0, scenario, 1e-3, 1000.0, 3.0, 2e-3)
+    try:
+        for _ in warm.batches():
+            pass
+    except SimulationError:  # the parked state is only a warm-up: the run itself reports any fault
+        pass
+    model.counters.output_evaluations = 0
 
 
 def _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu=0.0):
