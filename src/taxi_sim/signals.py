@@ -171,6 +171,19 @@ def _placeholder(sig: Signal):
 
 def expand(model):
     """(signal, component index, component name, topic, field) for every output field of ``model``, in order."""
+    key = tuple(tuple(getattr(model, attr, ())) for attr in PLACEHOLDERS.values())
+    if key not in _EXPANDED:  # called per output batch: built once per set of component names
+        if len(_EXPANDED) > 64:
+            _EXPANDED.clear()
+        _EXPANDED[key] = tuple(_expand(model))
+    return _EXPANDED[key]
+
+
+#: expand() results by the model's component names.
+_EXPANDED: dict = {}
+
+
+def _expand(model):
     out = []
     for sig in SIGNALS:
         ph, attr = _placeholder(sig)

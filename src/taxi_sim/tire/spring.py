@@ -62,6 +62,16 @@ def fit_four_part(deflection, load, fixed_nodes):
     return np.column_stack([d, np.interp(d, deflection, load)])
 
 
+#: Four-part fits already made, by the tire values they depend on (sweeps build the same tire per case).
+_FITTED: dict = {}
+
+
+def _fit_key(params: TireParameters) -> tuple:
+    return (params.outside_radius, params.inflation_pressure, params.carcass_pressure_shift,
+            params.bottoming_deflection, params.bottoming_load, params.bottomed_deflection, params.bottomed_load,
+            params.ambient_pressure)
+
+
 class SpringTire:
     """One tire of the point-contact spring model.
 
@@ -84,8 +94,11 @@ class SpringTire:
 
             d = np.union1d(np.linspace(0.0, params.bottomed_deflection, 400),
                            [params.bottoming_deflection, params.bottomed_deflection])
-            f = PneumaticTire(params).flat_curve(d).vertical
-            table = fit_four_part(d, f, [params.bottoming_deflection, params.bottomed_deflection])
+            key = _fit_key(params)
+            if key not in _FITTED:  # the fit is an optimisation: done once per set of tire values
+                f = PneumaticTire(params).flat_curve(d).vertical
+                _FITTED[key] = fit_four_part(d, f, [params.bottoming_deflection, params.bottomed_deflection])
+            table = _FITTED[key].copy()
         self.table = table
 
     @property
