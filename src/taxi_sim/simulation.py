@@ -10,12 +10,14 @@ exceedances come from the solution (:mod:`taxi_sim.peaks`).
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import __version__
+from .ahead import Ahead
 from .aircraft import Aircraft, load_aircraft
 from .errors import SimulationError, TaxiSimError
 from .history import TimeHistory
@@ -210,29 +212,39 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
                 if error is None:
                     raise
 
+    ahead = None
+
+    def consume(batch):
+        nonlocal written, sink_cpu
+        ts, Y, forces, trace = batch
+        exceed.feed(trace)
+        if ts is not None and len(ts):
+            out = assemble(model, tr.position, ts, Y, *forces)
+            written += len(ts)
+            _check_faults(model, ts, out)
+            out.pop("_surface_above_axle")
+            events.update(ts, out)
+            c_sink = time.thread_time()  # this thread's: the integrator runs in its own
+            for s in sinks:
+                s.write(ts, out)
+            sink_cpu += time.thread_time() - c_sink
+            if keep:
+                kept.append(out)
+                kept_t.append(ts)
+
     try:
-        stepper = stepper_class(model, tr, y0, scenario, max_step, rate, n_samples, duration)
+        criterion = {"criterion_g": crit} if stepper_class is CompiledStepper else {}
+        stepper = stepper_class(model, tr, y0, scenario, max_step, rate, n_samples, duration, **criterion)
         cpu1 = time.process_time()
         setup = cpu1 - cpu_setup
         for s in sinks:
             s.start(model, tr, topics, metadata)
             started.append(s)
         last_progress = time.perf_counter()
-        for ts, Y, forces, trace in stepper.batches():
-            exceed.feed(trace)
-            if ts is not None and len(ts):
-                out = assemble(model, tr.position, ts, Y, *forces)
-                written += len(ts)
-                _check_faults(model, ts, out)
-                out.pop("_surface_above_axle")
-                events.update(ts, out)
-                c_sink = time.process_time()
-                for s in sinks:
-                    s.write(ts, out)
-                sink_cpu += time.process_time() - c_sink
-                if keep:
-                    kept.append(out)
-                    kept_t.append(ts)
+        # the integrator makes the next batches in a thread while this one writes (the stepper releases the GIL)
+        ahead = Ahead(stepper.batches(), depth=AHEAD_BATCHES).start()
+        for batch in ahead:
+            consume(batch)
             if progress is not None and time.perf_counter() - last_progress >= PROGRESS_INTERVAL / 2:
                 last_progress = time.perf_counter()
                 progress(float(stepper.t), duration)
@@ -242,10 +254,17 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
         status, reason, fault = "failed", str(exc), exc
     except KeyboardInterrupt as exc:
         status, reason, error = "interrupted", getattr(exc, "reason", "interrupted by the user (SIGINT)"), exc
+        if ahead is not None:  # the batches already made go into the file too: it ends where the peaks do
+            with contextlib.suppress(BaseException):
+                for batch in ahead.stop():
+                    consume(batch)
     except BaseException as exc:  # noqa: BLE001 - finish the file, then re-raise
         status, reason, error = "failed", f"{type(exc).__name__}: {exc}", exc
         if isinstance(exc, TaxiSimError):
             fault = exc
+    finally:
+        if ahead is not None:
+            ahead.close()
     cpu1 = locals().get("cpu1", time.process_time())
     setup = locals().get("setup", 0.0)
     stats = _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, written, sink_cpu)
@@ -268,6 +287,9 @@ def simulate(scenario: Scenario, *, tire_model: str | None = None, model: Aircra
 #: Most output samples the dense output writes inside one step (bounds the step at very high rates).
 MAX_SAMPLES_PER_STEP = 4096
 
+#: Batches the integrator thread may make ahead of the writing (:class:`.ahead.Ahead`).
+AHEAD_BATCHES = 4
+
 #: Longest wall time [s] between two calls of ``progress`` while the integrator runs.
 PROGRESS_INTERVAL = 0.25
 
@@ -289,14 +311,16 @@ class CompiledStepper:
     """
 
     NAME = "compiled"
-    CHUNK_SAMPLES = 250
+    CHUNK_SAMPLES = 2000
     CHUNK_STEPS = 200
     TRACE_ROWS = 8192
+    #: Leave steps that cannot hold a new extreme unsearched (kernels.dopri.PEAK_SKIP_SAFETY); False searches all.
+    SKIP_STEPS = True
 
-    def __init__(self, model, tr, y0, scenario, max_step, rate, n_samples, duration):
+    def __init__(self, model, tr, y0, scenario, max_step, rate, n_samples, duration, criterion_g=None):
         from . import compiled
         from .kernels import dopri
-        from .peaks import judged_indices, quantity_tolerances
+        from .peaks import CRITERION_G, judged_indices, quantity_tolerances
         from .kernels.airframe import q_offsets, quantities
 
         self.c, self.d = compiled, dopri
@@ -311,13 +335,18 @@ class CompiledStepper:
         self.counts = np.zeros(dopri.N_COUNTS, dtype=np.int64)
         self.t = 0.0
         _, nq = q_offsets(len(model.station_names), model.n_struts, model.n_wheels)
-        self.V = np.zeros((7, nq))
+        self.V = np.zeros((dopri.V_ROWS, nq))
         self.y_prev, self.K_prev, self.h_prev = np.zeros(len(y0)), np.zeros((7, len(y0))), np.zeros(1)
         self.pk_val = np.full((2, nq), -np.inf)
         self.pk_t = np.zeros((2, nq))
         self.pk_aux = np.zeros((2, nq))
         self.qtol = quantity_tolerances(model)
         self.judge = np.array(judged_indices(model), dtype=np.int64)
+        # a step is searched inside whenever a judged station may cross the exceedance criterion in it
+        self.qcap = np.full(nq, np.inf)
+        self.qcap[self.judge] = CRITERION_G if criterion_g is None else float(criterion_g)
+        if not self.SKIP_STEPS:
+            self.qcap[:] = -np.inf
         self.trace = np.empty((self.TRACE_ROWS, 1 + len(self.judge)))
         self._quantities = quantities
 
@@ -353,7 +382,7 @@ class CompiledStepper:
                 t, self.y, self.f, h, self.duration, sc.rtol, sc.atol, self.max_step, self.P, self.rate, k,
                 self.n_samples, Y, T, self.CHUNK_SAMPLES, steps, self.counts, self.wbuf, self.sbuf, self.K,
                 d.DP_A, d.DP_B, d.DP_C, d.DP_E, d.DP_P, self.V, self.pk_val, self.pk_t, self.pk_aux, self.qtol,
-                self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev)
+                self.qcap, self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev)
             took = time.perf_counter() - w0
             # aim at chunks of a tenth of the progress interval
             steps = int(min(max(steps * (0.1 * PROGRESS_INTERVAL) / max(took, 1e-6), 1), self.CHUNK_STEPS * 50))
@@ -402,7 +431,8 @@ def _stats(model, stepper, cpu1, cpu_trim, wall0, max_step, length, n_samples, w
         d = stepper.d
         extra = {"rejected_steps": int(stepper.counts[d.C_REJECTED]),
                  "peak_evaluations": int(stepper.counts[d.C_PEAK_EVALS]),
-                 "peak_tire_calls": int(stepper.counts[d.C_PEAK_TIRE_CALLS])}
+                 "peak_tire_calls": int(stepper.counts[d.C_PEAK_TIRE_CALLS]),
+                 "peak_skipped_steps": int(stepper.counts[d.C_PEAK_SKIPPED])}
     cpu = time.process_time() - cpu1
     return {"steps": steps, "rhs_evaluations": evals, "tire_calls": tire_calls,
             "output_samples": written, "output_samples_planned": float(n_samples),
@@ -417,13 +447,15 @@ WHEEL_FAR_OFF = 1.0          # axle this far [m] above its tire's reach of the g
 
 
 def _check_faults(model, ts, out):
+    """Raise the earliest fault of a batch of outputs (SimulationError with its time and component)."""
+    faults = []  # (sample index, message, component)
     for i, s in enumerate(model.strut_names):
         stroke = out[f"/strut/{s}"]["stroke_m"]
         limit = model.strut.stroke[i] * (1 + STROKE_OVERTRAVEL)
         if stroke.max() > limit:
             k = int(np.argmax(stroke > limit))
-            raise SimulationError(f"strut bottomed through its stop (stroke {stroke[k]:.3f} m, full stroke "
-                                  f"{model.strut.stroke[i]:.3f} m)", time=float(ts[k]), component=f"strut {s}")
+            faults.append((k, f"strut bottomed through its stop (stroke {stroke[k]:.3f} m, full stroke "
+                              f"{model.strut.stroke[i]:.3f} m)", f"strut {s}"))
     above = out["_surface_above_axle"]
     for j, w in enumerate(model.wheel_names):
         o = out[f"/wheel/{w}"]
@@ -432,13 +464,16 @@ def _check_faults(model, ts, out):
         limit = tire.bottomed_deflection + 0.5 * (tire.outside_radius - tire.bottomed_deflection)
         if d.max() > limit or above[:, j].any():
             k = int(np.argmax((d > limit) | above[:, j]))
-            raise SimulationError(f"tire deflection {d[k]:.3f} m beyond its physical limit {limit:.3f} m "
-                                  "(the runway reaches the wheel rim)" if not above[k, j] else
-                                  "the runway surface is above the axle", time=float(ts[k]), component=f"wheel {w}")
+            faults.append((k, f"tire deflection {d[k]:.3f} m beyond its physical limit {limit:.3f} m "
+                              "(the runway reaches the wheel rim)" if not above[k, j] else
+                              "the runway surface is above the axle", f"wheel {w}"))
         if d.min() < -WHEEL_FAR_OFF:
-            k = int(np.argmin(d))
-            raise SimulationError(f"wheel far off the ground ({-d[k]:.2f} m clear): the state is diverging",
-                                  time=float(ts[k]), component=f"wheel {w}")
+            k = int(np.argmax(d < -WHEEL_FAR_OFF))
+            faults.append((k, f"wheel far off the ground ({-d[k]:.2f} m clear): the state is diverging",
+                           f"wheel {w}"))
+    if faults:
+        k, message, component = min(faults, key=lambda f: f[0])
+        raise SimulationError(message, time=float(ts[k]), component=component)
 
 
 def _bad_component(model, y):

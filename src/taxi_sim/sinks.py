@@ -29,6 +29,8 @@ import re
 import time
 from pathlib import Path
 
+import numpy as np
+
 from .errors import InputError
 from .outpaths import temporary_name
 
@@ -36,6 +38,26 @@ try:
     import fcntl
 except ImportError:  # pragma: no cover - not POSIX
     fcntl = None
+
+
+#: Significant mantissa bits of the numbers in a time history (of 52): a relative rounding of at most
+#: 2**-37 = 7.3e-12, five orders of magnitude below the solver's rtol 1e-6; the low bits that are only
+#: the integration's noise become zeros, which compress (120-s, 1-kHz rough run: 161 -> 119 MB).
+TIME_HISTORY_BITS = 36
+
+
+def rounded_outputs(outputs: dict, bits: int) -> dict:
+    """topic -> field -> array with every float column rounded to ``bits`` significant bits (one numpy pass)."""
+    from .mcap_io.columns import round_significant
+
+    where = [(topic, name) for topic, cols in outputs.items() for name, a in cols.items() if a.dtype == np.float64]
+    if not where:
+        return outputs
+    block = round_significant(np.stack([outputs[t][f] for t, f in where]), bits)
+    out = {topic: dict(cols) for topic, cols in outputs.items()}
+    for (topic, name), row in zip(where, block):
+        out[topic][name] = row
+    return out
 
 
 class McapSink:
@@ -53,6 +75,9 @@ class McapSink:
         process loses at most about this much of the run.
     force : bool
         Replace an existing file even when the run fails.
+    full_precision : bool
+        Write every double exactly; by default numbers are rounded to
+        :data:`TIME_HISTORY_BITS` significant bits (a smaller file).
 
     Attributes
     ----------
@@ -64,8 +89,9 @@ class McapSink:
         Partial files of killed runs kept by :meth:`claim`.
     """
 
-    def __init__(self, path, flush_seconds: float = 1.0, force: bool = False):
+    def __init__(self, path, flush_seconds: float = 1.0, force: bool = False, full_precision: bool = False):
         self.path = Path(path)
+        self.significant_bits = None if full_precision else TIME_HISTORY_BITS
         self.flush_seconds = flush_seconds
         self.force = force
         self.writer = None
@@ -140,6 +166,8 @@ class McapSink:
             self.writer.add_topic(topic, fields, title=f"taxi-sim {topic}",
                                   descriptions={f: DESCRIPTIONS[f] for f in fields if f in DESCRIPTIONS})
         for name, data in metadata.items():
+            if name == "scenario":  # how exactly the numbers are stored (52: exactly)
+                data = {**data, "output_significant_bits": self.significant_bits or 52}
             self.writer.add_metadata(name, {k: v if isinstance(v, str) else json.dumps(v) for k, v in data.items()})
         sc = metadata["scenario"]
         ac = model.aircraft
@@ -164,6 +192,8 @@ class McapSink:
 
     def write(self, times, outputs):
         self._check_room()
+        if self.significant_bits is not None:
+            outputs = rounded_outputs(outputs, self.significant_bits)
         for topic, columns in outputs.items():
             self.writer.write_many(topic, times, columns)
         now = time.monotonic()

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from taxi_sim import load_scenario, simulate
+from taxi_sim.simulation import CompiledStepper
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
@@ -38,6 +39,59 @@ def test_peaks_at_50_hz_equal_those_at_5_khz(scenario):
     for k, (v, t) in slow.items():
         assert fast[k][0] == pytest.approx(v, rel=5e-3, abs=1e-9), k
         assert fast[k][1] == pytest.approx(t, rel=5e-3, abs=1e-9), k
+
+
+class SearchEveryStep(CompiledStepper):
+    SKIP_STEPS = False
+
+
+def _same_peaks(a, b, model):
+    """Every tracked peak within its refinement tolerance of the other run's (times: a level runway's
+    forces have plateaus, where the peak time is any point of the plateau)."""
+    from taxi_sim.peaks import quantity_tolerances
+
+    tol = {"g": 1e-7, "N": 1e-3, "m": 1e-9}
+    assert sorted(set(quantity_tolerances(model))) == sorted(tol.values())
+    pa, pb = _tracked(a), _tracked(b)
+    assert set(pa) == set(pb)
+    for k, (v, _) in pa.items():
+        unit = "g" if k.endswith("_g") else "m" if k.endswith("_m") else "N"
+        assert abs(v - pb[k][0]) <= tol[unit], k
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", SHIPPED)
+def test_steps_left_unsearched_change_no_peak_and_no_exceedance(scenario):
+    """A step is left unsearched only when no quantity can beat its running extreme by more than its
+    refinement tolerance inside it: the peaks agree with a search of every step to that tolerance, the
+    exceedances exactly."""
+    sc = load_scenario(ROOT / "scenarios" / scenario)
+    sc = sc.with_(duration=min(sc.duration, 12.0))
+    skipping = simulate(sc, keep=False)
+    every = simulate(sc, keep=False, integrator=SearchEveryStep, criterion_g=skipping.metadata["scenario"]
+                     ["criterion_g"])
+    assert every.stats["peak_skipped_steps"] == 0
+    assert skipping.stats["peak_skipped_steps"] > 0
+    assert skipping.stats["peak_evaluations"] < every.stats["peak_evaluations"]
+    _same_peaks(skipping, every, skipping.model)
+    for name, d in skipping.peaks["stations"].items():  # the answers a user reads: identical, above noise
+        if abs(d["accel_g"]) > 1e-6:
+            assert d == every.peaks["stations"][name], name
+    assert skipping.exceedances == every.exceedances
+
+
+def test_steps_left_unsearched_on_a_level_runway_and_a_low_criterion():
+    """On a level runway nearly every step is left unsearched; with the criterion below the response, every
+    step where a judged station may cross it is searched, and the exceedances are unchanged."""
+    sc = load_scenario(ROOT / "scenarios" / "flat-60kt.yaml").with_(duration=2.0)
+    r = simulate(sc, keep=False)
+    assert r.stats["peak_skipped_steps"] > 0.8 * r.stats["steps"]
+    bump = load_scenario(ROOT / "scenarios" / "bump-36x3in-60kt.yaml")
+    low = simulate(bump, keep=False, criterion_g=0.05)
+    every = simulate(bump, keep=False, criterion_g=0.05, integrator=SearchEveryStep)
+    assert low.stats["peak_skipped_steps"] > 0
+    assert low.exceedances and low.exceedances == every.exceedances
+    _same_peaks(low, every, low.model)
 
 
 #: Below these the tracked quantities are numerical noise (a flat runway: accelerations ~1e-10 g).

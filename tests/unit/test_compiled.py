@@ -80,7 +80,7 @@ def test_compiled_stepper_takes_scipys_steps():
     airframe.rhs(0.0, y, P, f, wb, sb, counts[3:4])
     h = dopri.initial_step(0.0, y, f, sc.duration, 0.004, sc.rtol, sc.atol, P, wb, sb, counts)
     nq = airframe.q_offsets(len(model.station_names), model.n_struts, model.n_wheels)[1]
-    V, pv, pt, pa = np.zeros((7, nq)), np.full((2, nq), -np.inf), np.zeros((2, nq)), np.zeros((2, nq))
+    V, pv, pt, pa = np.zeros((dopri.V_ROWS, nq)), np.full((2, nq), -np.inf), np.zeros((2, nq)), np.zeros((2, nq))
     got_t = []
     t = 0.0
     Y = np.empty((10, model.n * 2))
@@ -89,7 +89,7 @@ def test_compiled_stepper_takes_scipys_steps():
         t, h, _, _, _, status = dopri.dopri5(
             t, y, f, h, sc.duration, sc.rtol, sc.atol, 0.004, P, 1.0, 1.0, 0.0, Y, T, 1, 1, counts, wb, sb,
             np.empty((7, 2 * model.n)), dopri.DP_A, dopri.DP_B, dopri.DP_C, dopri.DP_E, dopri.DP_P, V, pv, pt, pa,
-            np.full(nq, 1e300), np.zeros(0, dtype=np.int64), np.empty((100, 1)), np.zeros(2 * model.n),
+            np.full(nq, 1e300), np.full(nq, np.inf), np.zeros(0, dtype=np.int64), np.empty((100, 1)), np.zeros(2 * model.n),
             np.zeros((7, 2 * model.n)), np.zeros(1))
         got_t.append(t)
     np.testing.assert_allclose(got_t, ref_t, rtol=1e-9)

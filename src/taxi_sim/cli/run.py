@@ -30,6 +30,10 @@ def register(sub) -> None:
                    help="replace an existing output file even if the run fails, or a file that is not an MCAP "
                         "file (by default a failed or interrupted run goes to <name>.failed.mcap / "
                         "<name>.interrupted.mcap and the existing file is kept); never an input file")
+    r.add_argument("--full-precision", action="store_true",
+                   help="write every number of the time history as the exact double; by default each is rounded "
+                        "to 36 significant bits (relative 7e-12, far below the solver's tolerance), which makes "
+                        "the file about a quarter smaller")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress, no summary")
     r.add_argument("--units", choices=("us", "si"), default="us", help="units of the summary (default us)")
     r.add_argument("--criterion", help="ride-quality criterion for the exceedances, e.g. '0.3 g' (default: the "
@@ -81,7 +85,7 @@ def cmd_run(args) -> int:
             raise InputError(str(exc), key="--criterion") from None
     if args.exceedances:
         check_output(Path(args.exceedances), kind="csv", inputs=inputs, force=args.force, option="--exceedances")
-    sink = McapSink(out, force=args.force)
+    sink = McapSink(out, force=args.force, full_precision=args.full_precision)
     for note in sink.claim():  # one run per output file; partials of killed runs kept
         print(f"taxi-sim: note: {note}", file=sys.stderr)
     try:

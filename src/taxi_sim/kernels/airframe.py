@@ -205,7 +205,7 @@ def rhs(t, y, P, dydt, wheel_out, strut_out, calls):
         dydt[k] = y[n + k]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # runs beside the writing (taxi_sim.ahead)
 def batch_forces(ts, Y, P, acc_out, wheel_out, strut_out):
     """Forces at many states: acc_out (B, n), wheel_out (B, N_WHEEL_ROWS, nw), strut_out (B, N_STRUT_ROWS, ns)."""
     calls = np.zeros(1, dtype=np.int64)

@@ -54,15 +54,23 @@ PEAK_THETA = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
 REFINE_STEPS = 30
 #: ... down to a bracket of this fraction of the step.
 REFINE_WIDTH = 1e-6
+#: A step whose end values stand below every running extreme (and criterion cap) by more than this
+#: multiple of the curvature bound |q''| h^2 / 8 (q'' from the second difference over the last two steps),
+#: less the refinement tolerance qtol, is not searched inside: no new extreme can lie in it. 8 also covers
+#: a kink anywhere in the step.
+PEAK_SKIP_SAFETY = 8.0
 #: A step below this fraction of the step bound counts as collapsed ...
 COLLAPSED_STEP_FRACTION = 1e-4
 #: ... and this many collapsed steps in a row stop the run (status -3).
 COLLAPSED_STEPS = 5000
 
 # Entries of the counts array (int64): steps, evaluations, rejected steps, tire calls of the
-# integration, peak evaluations, tire calls of the peak search, collapsed steps in a row.
-C_STEPS, C_EVALS, C_REJECTED, C_TIRE_CALLS, C_PEAK_EVALS, C_PEAK_TIRE_CALLS, C_COLLAPSED = range(7)
-N_COUNTS = 7
+# integration, peak evaluations, tire calls of the peak search, collapsed steps in a row,
+# steps not searched inside (see PEAK_SKIP_SAFETY).
+C_STEPS, C_EVALS, C_REJECTED, C_TIRE_CALLS, C_PEAK_EVALS, C_PEAK_TIRE_CALLS, C_COLLAPSED, C_PEAK_SKIPPED = range(8)
+N_COUNTS = 8
+#: Rows of the per-quantity step memory ``V`` of :func:`track_step`.
+V_ROWS = 9
 # Status codes returned by dopri5.
 FINISHED, MORE, STEP_TOO_SMALL, NON_FINITE, COLLAPSED = 1, 0, -1, -2, -3
 
@@ -158,15 +166,51 @@ def _vertex(x0, f0, x1, f1, x2, f2):
 
 
 @njit(cache=True)
-def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, judge, trace, n_trace, counts,
+def _can_skip(h, V, Q_end, pk_val, qtol, qcap, h_prev):
+    """True if no quantity can beat its running extreme by more than qtol, or reach its cap, inside the step.
+
+    Updates V[8] (this step's |q''| estimate).
+    """
+    skip = h_prev > 0.0
+    for k in range(Q_end.shape[0]):
+        curv = 0.0
+        if h_prev > 0.0:
+            curv = abs((Q_end[k] - V[0, k]) / h - (V[0, k] - V[7, k]) / h_prev) / (0.5 * (h + h_prev))
+        if skip:
+            # the most the quantity can reach inside the step, each way
+            margin = PEAK_SKIP_SAFETY * max(curv, V[8, k]) * h * h / 8.0
+            hi, lo = max(V[0, k], Q_end[k]) + margin, -min(V[0, k], Q_end[k]) + margin
+            # a rise within qtol is not a new extreme (it would not be refined either)
+            if (hi > pk_val[0, k] + qtol[k] or lo > pk_val[1, k] + qtol[k] or hi >= qcap[k] or lo >= qcap[k]
+                    or V[5, k] > qtol[k] or V[6, k] > qtol[k] or not math.isfinite(margin)):
+                skip = False
+        V[8, k] = curv
+    return skip
+
+
+@njit(cache=True)
+def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, qcap, judge, trace, n_trace, counts,
                yq, acc, wbuf, sbuf, Q, R, y_prev, K_prev, h_prev):
     """Peaks inside the step (t, t + h]: interior points, then refinement of new extremes.
 
-    ``V`` (7, nq) holds on entry V[0] = the quantities at t (previous step end)
-    and V[5], V[6] = how much the previous step raised each running extreme;
-    on exit the same for this step.
+    ``V`` (V_ROWS, nq) holds on entry V[0] = the quantities at t (previous
+    step end), V[5], V[6] = how much the previous step raised each running
+    extreme, V[7] = the quantities at t - h_prev, V[8] = the previous step's
+    |q''| estimate; on exit the same for this step. A step that
+    :func:`_can_skip` clears gets no interior points: only its end is
+    recorded. ``qcap`` (nq,) caps the extremes a step must stay below to be
+    skipped (the exceedance criterion for the judged stations, else inf).
     """
     nq = Q_end.shape[0]
+    if _can_skip(h, V, Q_end, pk_val, qtol, qcap, h_prev):
+        counts[C_PEAK_SKIPPED] += 1
+        n_trace = record(t + h, Q_end, R_end, pk_val, pk_t, pk_aux, judge, trace, n_trace)
+        for k in range(nq):
+            V[7, k] = V[0, k]
+            V[0, k] = Q_end[k]
+            V[5, k] = 0.0
+            V[6, k] = 0.0
+        return n_trace
     prev = pk_val.copy()  # the running extremes before this step
     for p in range(1, 4):
         dense(y, h, K, Pd, PEAK_THETA[p], yq)
@@ -240,16 +284,17 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, j
                 if converged:
                     break
     for k in range(nq):
+        V[7, k] = V[0, k]
         V[0, k] = Q_end[k]
         V[5, k] = pk_val[0, k] - prev[0, k]
         V[6, k] = pk_val[1, k] - prev[1, k]
     return n_trace
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)  # runs beside the writing (taxi_sim.ahead)
 def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_samples, Y_out, T_out, soft_limit,
-           max_steps, counts, wbuf, sbuf, K, A, B, C, E, Pd, V, pk_val, pk_t, pk_aux, qtol, judge, trace, y_prev, K_prev,
-           h_prev):
+           max_steps, counts, wbuf, sbuf, K, A, B, C, E, Pd, V, pk_val, pk_t, pk_aux, qtol, qcap, judge, trace, y_prev,
+           K_prev, h_prev):
     """Advance until t_end, ``max_steps`` steps, ``soft_limit`` samples written, or the trace is full.
 
     ``y`` and ``f`` (the state and its derivative) are updated in place.
@@ -338,7 +383,7 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
             counts[C_REJECTED] += 1
         # the FSAL evaluation at the step end holds every force of the new state
         quantities(P, f_new[n // 2:], wbuf, sbuf, Q_end, R_end)
-        n_trace = track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, judge, trace, n_trace,
+        n_trace = track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, qcap, judge, trace, n_trace,
                              counts, yq, acc, wq, sq, Q, R, y_prev, K_prev, h_prev[0])
         for k in range(n):  # the previous step, for extremes at a step boundary
             y_prev[k] = y[k]

@@ -113,3 +113,18 @@ def column(column: Any, kind: str, n: int, topic: str, name: str) -> np.ndarray:
     if k == "U" or (k == "O" and all(isinstance(v, str) for v in arr)):
         return arr
     raise TypeError(f"topic {topic!r}, field {name!r}: string column expected, got dtype {arr.dtype}")
+
+
+def round_significant(values: np.ndarray, bits: int) -> np.ndarray:
+    """Doubles rounded to ``bits`` significant mantissa bits (of 52), to nearest; NaN and inf kept as they are.
+
+    The relative change is at most 2**-(bits + 1); the dropped low bits become
+    zeros, which compress (the noise of the last digits does not).
+    """
+    a = np.ascontiguousarray(values, dtype=np.float64)
+    drop = 52 - int(bits)
+    if drop <= 0:
+        return a
+    u = a.view(np.uint64)
+    r = ((u + np.uint64(1 << (drop - 1))) & ~np.uint64((1 << drop) - 1)).view(np.float64)
+    return np.where(np.isfinite(a) & np.isfinite(r), r, a)
