@@ -10,42 +10,44 @@ import pytest
 
 from taxi_sim import load_scenario, read_mcap, simulate
 from taxi_sim.cli import main
-from taxi_sim.sinks import McapSink
+from taxi_sim.sinks import TIME_HISTORY_BITS, McapSink
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
 
 
-def _rounded_36(values):
-    """Doubles rounded to 36 significant bits with Python integers (independent of the writer's numpy)."""
+def _rounded(values, bits):
+    """Doubles rounded to ``bits`` significant bits with Python integers (independent of the writer's numpy)."""
     out = []
     for v in np.asarray(values, dtype=float):
         if not np.isfinite(v):
             out.append(v)
             continue
         u = int(np.float64(v).view(np.uint64))
-        u = ((u + (1 << 15)) >> 16) << 16
+        drop = 52 - bits
+        u = ((u + (1 << (drop - 1))) >> drop) << drop
         out.append(np.uint64(u).view(np.float64))
     return np.array(out)
 
 
 @pytest.mark.parametrize("full_precision", [False, True])
 def test_mcap_round_trip_matches_the_result(tmp_path, full_precision):
-    """The file holds the result: exactly with full precision, else each number rounded to 36 bits."""
+    """The file holds the result: exactly with full precision, else each number rounded to TIME_HISTORY_BITS."""
     sc = load_scenario(DATA / "scenario-bump.yaml").with_(duration=0.8, output_rate=250.0)
     out = tmp_path / "run.mcap"
     r = simulate(sc, sinks=[McapSink(out, full_precision=full_precision)])
     m = read_mcap(out)
     assert m.status == "ok" and r.ok
     assert set(m.topics) == set(r.topics)
-    assert json.loads(m.metadata["scenario"]["output_significant_bits"]) == (52 if full_precision else 36)
+    assert json.loads(m.metadata["scenario"]["output_significant_bits"]) == (52 if full_precision else TIME_HISTORY_BITS)
     np.testing.assert_array_equal(m.times, r.times)
     for topic in ("/airframe", "/stations", "/strut/nose", "/wheel/main-left-o"):
         for field, values in r[topic].items():
-            want = values if full_precision or values.dtype == bool else _rounded_36(values)
+            want = values if full_precision or values.dtype == bool else _rounded(values, TIME_HISTORY_BITS)
             np.testing.assert_array_equal(m[topic][field], want, err_msg=f"{topic} {field}")
-            if values.dtype != bool:  # the rounding bound: half a unit in the 36th bit
-                np.testing.assert_array_less(np.abs(m[topic][field] - values), 2.0 ** -37 * np.abs(values) + 1e-300)
+            if values.dtype != bool:  # the rounding bound: half a unit in the last bit kept
+                bound = 2.0 ** -(TIME_HISTORY_BITS + 1) * np.abs(values)
+                assert np.all(np.abs(m[topic][field] - values) <= bound), f"{topic} {field}"
     # each topic's schema lists exactly its fields, with their types
     for topic, fields in r.topics.items():
         props = m.schemas[topic]["fields"]
