@@ -8,7 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import root
 
 from .aircraft import G0
 from .compiled import evaluate, pack
@@ -70,8 +69,8 @@ def trim(model, t: float = 0.0) -> Trim:
     """Find positions where every acceleration is zero, with zero velocities.
 
     Starts from the parked (rigged) position raised or lowered by the ground
-    under the gear, then solves the n equilibrium equations with Powell's
-    hybrid method.
+    under the gear, then solves the n equilibrium equations with Newton's
+    method (:func:`_newton`).
 
     Raises
     ------
@@ -92,12 +91,12 @@ def trim(model, t: float = 0.0) -> Trim:
         state[0, :n] = p
         return evaluate(P, tt, state)[0][0] / scale
 
-    sol = root(residual, guess, method="hybr", options={"xtol": 1e-13, "maxfev": 2000})
-    state[0, :n] = sol.x
+    x = _newton(residual, guess)
+    state[0, :n] = x
     acc, w, s = evaluate(P, tt, state)
     acc, w, s = acc[0], w[0], s[0]
     res = float(np.abs(acc).max())
-    if not np.all(np.isfinite(sol.x)) or res > 1e-6:
+    if not np.all(np.isfinite(x)) or res > 1e-6:
         raise SimulationError(f"no static equilibrium found at the start position (largest residual "
                               f"acceleration {res:.3g}); the aircraft cannot stand there", time=t, component="trim")
     area = model.SP[strut_law.AREA]
@@ -105,10 +104,51 @@ def trim(model, t: float = 0.0) -> Trim:
     tire_v = w[0].copy()
     nose_load = tire_v[model.wheel_strut == nose].sum()
     lift = float(kf.aero_loads(P.air, float(model.motion.speed(t)))[0])
-    return Trim(position=sol.x, residual=res, strut_force=s[kf.R_FORCE].copy(), stroke=s[kf.R_STROKE].copy(),
+    return Trim(position=x, residual=res, strut_force=s[kf.R_FORCE].copy(), stroke=s[kf.R_STROKE].copy(),
                 air_pressure=s[kf.R_AIR] / area, tire_vertical=tire_v, tire_deflection=w[DEFLECTION].copy(),
-                lift=lift, nose_share=float(nose_load / tire_v.sum()), pitch=float(sol.x[1]), roll=float(sol.x[2]),
-                cg_height=float(sol.x[0]))
+                lift=lift, nose_share=float(nose_load / tire_v.sum()), pitch=float(x[1]), roll=float(x[2]),
+                cg_height=float(x[0]))
+
+
+#: Newton iterations of the trim at most, and the relative step below which it has converged.
+TRIM_ITERATIONS, TRIM_XTOL = 60, 1e-13
+
+
+def _newton(residual, x0):
+    """A root of ``residual`` near x0: Newton's method, forward-difference Jacobian, step halving.
+
+    Returns the last iterate (the caller checks the residual).
+    """
+    x = np.array(x0, dtype=float)
+    r = residual(x)
+    norm = float(np.abs(r).max())
+    n = x.size
+    for _ in range(TRIM_ITERATIONS):
+        if not np.isfinite(norm) or norm == 0.0:
+            break
+        J = np.empty((n, n))
+        for j in range(n):
+            dx = 1.5e-8 * max(abs(x[j]), 1e-3)
+            xp = x.copy()
+            xp[j] += dx
+            J[:, j] = (residual(xp) - r) / dx
+        try:
+            step = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            step = np.linalg.lstsq(J, -r, rcond=None)[0]
+        lam = 1.0
+        while True:  # halve the step until the residual falls (or the step is negligible)
+            xn = x + lam * step
+            rn = residual(xn)
+            nn = float(np.abs(rn).max())
+            if nn < norm or lam < 1e-4:
+                break
+            lam *= 0.5
+        converged = np.all(np.abs(xn - x) <= TRIM_XTOL * np.maximum(np.abs(xn), 1e-3))
+        x, r, norm = xn, rn, nn
+        if converged:
+            break
+    return x
 
 
 def _ground_under_struts(model, t):

@@ -51,10 +51,12 @@ def test_a_collapsing_step_size_stops_the_run_with_a_reason(tmp_path):
 def test_progress_keeps_coming_while_steps_are_tiny(tmp_path):
     """Progress is called between bounded chunks of steps even when no sample is written."""
     sc = _stiff_scenario(tmp_path).with_(output_rate=2.0)
-    stamps = []
-    simulate(sc, keep=False, progress=lambda t, d: stamps.append(time.perf_counter()))
-    gaps = np.diff(stamps)
-    assert len(stamps) >= 2 and gaps.max() < 1.0
+    stamps = [time.perf_counter()]
+    calls = []
+    simulate(sc, keep=False, progress=lambda t, d: calls.append(time.perf_counter()))
+    stamps += calls + [time.perf_counter()]
+    gaps = np.diff(stamps)  # from the call to the end of the run: never a second without progress
+    assert len(calls) >= 1 and gaps.max() < 1.0
 
 
 def test_an_interrupt_in_progress_stops_the_run_with_finished_sinks(tmp_path):

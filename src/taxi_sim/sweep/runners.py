@@ -5,10 +5,12 @@ longest first; with ``workers`` = N > 1 it also has N - 1 worker processes,
 each started once, which take cases one after the other for the rest of the
 sweep (two in hand, so that none waits for this process):
 
-* on Linux (one thread), after this process's second case, when the cases left
-  are worth more than :data:`WORKER_FORK_S` at the measured warm-case time, it
-  forks N - 1 copies of itself: modules, unit registry, compiled code and input
-  files are already loaded, so they are warm at once;
+* on Linux (one thread), with two cases or more, it forks N - 1 copies of
+  itself before its first case: they have its modules and the sweep's input
+  files at once, and load the compiled code on their first case while this
+  process loads it for its own. A fork and its stop cost a few milliseconds
+  (:data:`WORKER_FORK_S`), less than any case, so the pool is worth it whenever
+  there is a second case;
 * elsewhere (or with ``TAXI_SIM_SWEEP_START=spawn``) it spawns them at the
   start; each imports taxi-sim and warms up on the first case
   (:func:`.case.warm_up`) while this process runs cases, and after two cases
@@ -42,9 +44,9 @@ from .results import write_results
 #: Wall time [s] before a spawned worker's first case on the 2-core machine (interpreter, imports, compiled
 #: code; docs/performance.md): workers are kept only while the cases left are worth more than this.
 WORKER_START_S = 1.5
-#: Wall time [s] to fork a warm worker (a copy of this process): workers are forked after this process's second
-#: case when the cases left are worth more than this.
-WORKER_FORK_S = 0.2
+#: Wall time [s] to fork a warm worker (a copy of this process) and stop it, measured on the 2-core machine
+#: (benchmarks/sweep_speedup.py prints it): well below one case, so a sweep of two cases or more forks.
+WORKER_FORK_S = 0.01
 #: Seconds between signal checks while this process waits for workers.
 POLL_S = 0.25
 #: Seconds a Dask scheduler has to answer.
@@ -202,9 +204,13 @@ class LocalRunner:
         queue = deque(_longest_first(cases))
         self.mcap_dir = mcap_dir
         fork = _can_fork()
-        if self.workers > 1 and len(queue) >= 3 and not fork:
+        if self.workers > 1 and len(queue) >= 2 and fork:
+            # copies of this process, which has its modules and the sweep's files; each loads the compiled
+            # code on its first case, at the same time as the others
+            self._start("fork", None)
+        elif self.workers > 1 and len(queue) >= 3:
             self._start("spawn", queue[0])
-        mine, warm = 0, None
+        mine = 0
         while queue or any(w.held for w in self.pool):
             yield from self._collect(queue, block=False, check=check)
             if queue:
@@ -212,11 +218,8 @@ class LocalRunner:
                 t0 = time.perf_counter()
                 rec = run_case(case, mcap_dir, progress=lambda t, d: check())
                 mine += 1
-                if mine == 2:
-                    warm = time.perf_counter() - t0
-                    if fork and self.workers > 1 and len(queue) * warm > WORKER_FORK_S:
-                        self._start("fork", None)  # copies of this warm process: ready at once
-                    self._worth_it(len(queue), warm)
+                if mine == 2 and not fork:
+                    self._worth_it(len(queue), time.perf_counter() - t0)
                 yield case, rec
             else:
                 yield from self._collect(queue, block=True, check=check)
@@ -226,6 +229,9 @@ class LocalRunner:
         ctx = multiprocessing.get_context(method)
         for _ in range(self.workers - 1):
             self.pool.append(_Worker(ctx, first_case, self.pool))
+            # a forked copy can take cases at once (they wait in its pipe): it gets its first ones now,
+            # not after this process's first case
+            self.pool[-1].ready = method == "fork"
 
     def _worth_it(self, left: int, warm: float) -> None:
         """Stop the workers that are not ready yet if the cases left cost less than starting them."""
