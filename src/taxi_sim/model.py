@@ -22,6 +22,7 @@ import numpy as np
 
 from .aircraft import G0, Aircraft, parked_strut_loads
 from .errors import InputError
+from .roots import bracketed_root
 from .kernels import strut as strut_law
 from .kernels.tire import njit
 from .tire import make_tire_set
@@ -190,17 +191,13 @@ class AircraftModel:
 
     def _parked_stroke(self, i: int, force: float) -> float:
         """The stroke at which strut i's air spring (the kernel's S1) carries ``force``."""
-        from scipy.optimize import brentq
-
         top = float(self.SP[strut_law.MAX_AIR, i])
         f = lambda s: strut_law.air_force(i, s, self.SP) - force  # noqa: E731
         if f(top) < 0:
             return top * 1.0001 + 1.0
-        return brentq(f, 0.0, top, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+        return bracketed_root(f, 0.0, top, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
 
     def _static_deflection(self, wheel: int, load: float) -> float:
-        from scipy.optimize import brentq
-
         tire = self.tires.tires[wheel]
         p = tire.params
         if self.tire_model == "pneumatic":
@@ -213,7 +210,7 @@ class AircraftModel:
         if f(top) < 0:
             raise InputError(f"wheel {self.wheel_names[wheel]!r}: the parked tire load {load:.0f} N is beyond "
                              f"the tire's bottomed load {p.bottomed_load:.0f} N", file=p.path or None)
-        return brentq(f, 1e-9, top, xtol=1e-12)
+        return bracketed_root(f, 1e-9, top, xtol=1e-12)
 
     # ------------------------------------------------------------------
     def nose_x(self, t):

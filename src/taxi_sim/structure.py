@@ -23,7 +23,7 @@ docs/aircraft-model.md, "Stick model, gear sizing and aerodynamic damping".
 - Rigid-body modes (B5): heave and pitch (symmetric), roll (antisymmetric)
   are projected out exactly: the elastic modes are sought in the
   M-orthogonal complement of the rigid motions; K phi = w^2 M phi there
-  (scipy.linalg.eigh).
+  (a Cholesky reduction to numpy's eigh).
 - Normalisation (B6): each mode has unit largest |vertical displacement|
   over the nodes, largest component positive; generalized mass phi^T M phi.
   Shapes between nodes follow the Hermite shape functions of B1; beyond a
@@ -37,7 +37,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg
 
 
 @dataclass(frozen=True)
@@ -263,12 +262,30 @@ def _subspace_modes(Kc, mass, B, R):
     Mb = B.T @ (mass[:, None] * B)
     Kb = B.T @ Kc @ B
     Rb = np.linalg.lstsq(B, R, rcond=None)[0] if R.shape[1] else np.zeros((B.shape[1], 0))
-    Q = scipy.linalg.null_space((Mb @ Rb).T) if Rb.shape[1] else np.eye(B.shape[1])
+    Q = _null_space((Mb @ Rb).T) if Rb.shape[1] else np.eye(B.shape[1])
     if Q.shape[1] == 0:
         return np.zeros(0), np.zeros((B.shape[0], 0))
     Ke, Me = Q.T @ Kb @ Q, Q.T @ Mb @ Q
-    w2, v = scipy.linalg.eigh(0.5 * (Ke + Ke.T), 0.5 * (Me + Me.T))
+    w2, v = _generalized_eigh(0.5 * (Ke + Ke.T), 0.5 * (Me + Me.T))
     return w2, B @ (Q @ v)
+
+
+def _null_space(A):
+    """Orthonormal basis (columns) of the null space of A, from its SVD (rank: singular values above
+    max(shape) eps s_max)."""
+    _, s, vh = np.linalg.svd(A, full_matrices=True)
+    tol = max(A.shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)
+    return vh[int((s > tol).sum()):].T
+
+
+def _generalized_eigh(K, M):
+    """K v = w M v for symmetric K and positive definite M: ascending w, M-orthonormal v (Cholesky
+    reduction: M = L L^T, L^-1 K L^-T u = w u, v = L^-T u; Golub & Van Loan, Sec. 8.7)."""
+    L = np.linalg.cholesky(M)
+    Li = np.linalg.inv(L)
+    A = Li @ K @ Li.T
+    w, u = np.linalg.eigh(0.5 * (A + A.T))
+    return w, Li.T @ u
 
 
 def solve(stick: StickModel, n_modes: int) -> StructureModes:
