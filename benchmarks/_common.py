@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+
+# The commands measured run Python as a user's installation does, with its bytecode cache: an environment
+# with PYTHONDONTWRITEBYTECODE set (some sandboxes and containers) recompiles every module of an editable
+# install at every start (about 0.1 s here).
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 
 
 def cpu_median(fn, repeats):

@@ -46,6 +46,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+
+import _common  # noqa: E402,F401 - bytecode cached as in a user's installation (see _common.py)
 DEFAULT_SWEEP = ROOT / "scenarios" / "sweeps" / "benchmark-speeds.yaml"
 VARIANTS = {"peaks": [], "mcap": ["--keep-mcap"]}
 

@@ -101,3 +101,20 @@ def test_signal_stops_workers_keeps_cases_and_says_how_to_resume(tmp_path, signu
     with open(out / "results.csv", newline="") as f:
         assert len(list(csv.DictReader(f))) == n
     assert os.path.getsize(out / "results.csv") > 100
+
+
+@pytest.mark.skipif(not hasattr(os, "killpg"), reason="needs process groups")
+@pytest.mark.parametrize("text", ["axes: [not, a, mapping]\n", "base: missing.yaml\naxes: {speed: ['60 kn']}\n"])
+def test_a_bad_sweep_file_stops_the_workers_forked_at_the_start(tmp_path, text):
+    """The workers are forked before the sweep file is read: a file refused still leaves no process."""
+    sweep = tmp_path / "bad.yaml"
+    sweep.write_text(text, encoding="utf-8")
+    proc = subprocess.Popen([sys.executable, "-m", "taxi_sim.cli", "sweep", str(sweep), "--out",
+                             str(tmp_path / "o"), "--workers", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    _, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 2, stderr
+    assert "Traceback" not in stderr and len(stderr.strip().splitlines()) == 1, stderr
+    time.sleep(0.3)
+    with pytest.raises(ProcessLookupError):  # nothing of its process group is left
+        os.killpg(proc.pid, 0)

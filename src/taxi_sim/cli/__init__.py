@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 import warnings
 
@@ -61,6 +62,35 @@ def main(argv=None) -> int:
         return 130
 
 
+def console() -> None:
+    """The ``taxi-sim`` console script (and ``python -m taxi_sim.cli``): :func:`main`, then exit.
+
+    Every file a command writes is finished and closed when it returns; with no other thread and no
+    child process left, the process flushes its standard streams and leaves with ``os._exit``, which
+    skips the interpreter's teardown of the loaded modules (about 0.15 s once the compiled code is
+    loaded: the user waits for the whole command).
+    """
+    try:
+        code = main()
+    except SystemExit as exc:
+        if exc.code is None or isinstance(exc.code, int):
+            code = exc.code or 0
+        else:
+            print(exc.code, file=sys.stderr)
+            code = 1
+    import threading
+
+    mp = sys.modules.get("multiprocessing")
+    if threading.active_count() == 1 and (mp is None or not mp.active_children()):
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):  # a closed pipe (| head): nothing more can reach it
+                pass
+        os._exit(code)
+    sys.exit(code)
+
+
 def _main(argv) -> int:
     argv = [str(a) for a in (sys.argv[1:] if argv is None else argv)]
     parser = build_parser()
@@ -78,4 +108,4 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
 
 
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    console()

@@ -1,7 +1,5 @@
 """``python -m taxi_sim.cli`` is ``taxi-sim``."""
 
-import sys
+from . import console
 
-from . import main
-
-sys.exit(main())
+console()
