@@ -105,8 +105,8 @@ def test_signal_stops_workers_keeps_cases_and_says_how_to_resume(tmp_path, signu
 
 @pytest.mark.skipif(not hasattr(os, "killpg"), reason="needs process groups")
 @pytest.mark.parametrize("text", ["axes: [not, a, mapping]\n", "base: missing.yaml\naxes: {speed: ['60 kn']}\n"])
-def test_a_bad_sweep_file_stops_the_workers_forked_at_the_start(tmp_path, text):
-    """The workers are forked before the sweep file is read: a file refused still leaves no process."""
+def test_a_bad_sweep_file_leaves_no_process(tmp_path, text):
+    """A sweep file refused with --workers 2: one line, exit 2, nothing of the command left running."""
     sweep = tmp_path / "bad.yaml"
     sweep.write_text(text, encoding="utf-8")
     proc = subprocess.Popen([sys.executable, "-m", "taxi_sim.cli", "sweep", str(sweep), "--out",

@@ -60,26 +60,15 @@ def cmd_sweep(args) -> int:
         if args.scheduler:
             raise InputError("give --workers or --scheduler, not both (a Dask cluster has its own workers)",
                              key="--workers")
-    runner = None
-    if not args.scheduler:  # local workers start now, while the sweep file is read
-        from ..sweep.runners import LocalRunner
-
-        runner = LocalRunner(workers)
-        runner.prefork()
-    try:
-        sweep = load_sweep(args.sweep)
-        out = Path(args.out) if args.out else Path("out") / f"sweep-{Path(args.sweep).stem}"
-        if out.exists() and not out.is_dir():
-            raise InputError("is a file; give a folder", file=str(out), key="--out")
-    except BaseException:
-        if runner is not None:
-            runner.close(now=True)
-        raise
+    sweep = load_sweep(args.sweep)
+    out = Path(args.out) if args.out else Path("out") / f"sweep-{Path(args.sweep).stem}"
+    if out.exists() and not out.is_dir():
+        raise InputError("is a file; give a folder", file=str(out), key="--out")
     progress = None if args.quiet else _progress(sweep, out)
     with signals_as_interrupts() as signals:
         try:
             result = run_sweep(sweep, out, workers=workers, scheduler=args.scheduler, keep_mcap=args.keep_mcap,
-                               progress=progress, check=signals.check, runner=runner)
+                               progress=progress, check=signals.check)
         except KeyboardInterrupt as exc:
             done = getattr(exc, "outcome", None)
             kept = f"{len(done.rows)} of {len(sweep.cases)} cases finished" if done else "the finished cases"

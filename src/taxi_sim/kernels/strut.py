@@ -175,9 +175,3 @@ def pack_struts(struts, static_force):
         SP[BEARING_SPACING, i] = getattr(o, "bearing_spacing_extended", 0.0)
         SP[AXLE_BELOW_BEARING, i] = getattr(o, "axle_below_bearing_extended", 0.0)
     return SP, PIN
-
-
-@njit(cache=True)
-def ready() -> float:
-    """Nothing: calling it once sets numba's machinery up (a fixed 0.2-0.3 s) before any real kernel runs."""
-    return 1.0

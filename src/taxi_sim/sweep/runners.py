@@ -5,15 +5,12 @@ longest first; with ``workers`` = N > 1 it also has N - 1 worker processes,
 each started once, which take cases one after the other for the rest of the
 sweep (two in hand, so that none waits for this process):
 
-* on Linux (one thread), the command line forks the N - 1 workers as it starts
-  (:meth:`LocalRunner.prefork`), before it reads the sweep file: they set
-  numba up meanwhile, and load the rest of the compiled code on their first
-  case. Otherwise (the API), with two cases or more, it loads what the first case
-  needs (:func:`.case.warm_up`: modules, input files, compiled code), then
-  forks N - 1 copies of itself before its first case: they are warm at once
-  and take their first cases at once. A fork and its stop cost a few
-  milliseconds (:data:`WORKER_FORK_S`), less than any case, so the pool is
-  worth it whenever there is a second case;
+* on Linux (one thread), with two cases or more, it forks N - 1 copies of
+  itself before its first case: they have its modules and the sweep's input
+  files at once, and load the compiled code on their first case while this
+  process loads it for its own. A fork and its stop cost a few milliseconds
+  (:data:`WORKER_FORK_S`), less than any case, so the pool is worth it whenever
+  there is a second case;
 * elsewhere (or with ``TAXI_SIM_SWEEP_START=spawn``) it spawns them at the
   start; each imports taxi-sim and warms up on the first case
   (:func:`.case.warm_up`) while this process runs cases, and after two cases
@@ -42,7 +39,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import InputError
-from .case import run_case, warm_up
+from .case import run_case
 from .results import write_results
 
 #: Wall time [s] before a spawned worker's first case on the 2-core machine (interpreter, imports, compiled
@@ -70,7 +67,7 @@ class SweepOutcome:
 
 
 def run_sweep(sweep, out_dir, *, workers: int | None = None, scheduler: str | None = None,
-              keep_mcap: bool = False, progress=None, check=None, runner=None) -> SweepOutcome:
+              keep_mcap: bool = False, progress=None, check=None) -> SweepOutcome:
     """Run a sweep's cases, skipping those already done; write the results.
 
     Parameters
@@ -91,10 +88,6 @@ def run_sweep(sweep, out_dir, *, workers: int | None = None, scheduler: str | No
         where) and 'case' (record, done, total, failed, left_s).
     check : callable, optional
         Raises KeyboardInterrupt to stop the sweep (signals).
-    runner : LocalRunner, optional
-        A runner already made (its workers perhaps forked by
-        :meth:`LocalRunner.prefork`); ``workers`` and ``scheduler`` are then
-        not used. It is closed at the end.
 
     Returns
     -------
@@ -107,7 +100,7 @@ def run_sweep(sweep, out_dir, *, workers: int | None = None, scheduler: str | No
         holds the finished cases; its ``outcome`` attribute is the
         :class:`SweepOutcome` (``interrupted`` true).
     """
-    runner = runner or (DaskRunner(scheduler) if scheduler else LocalRunner(workers))
+    runner = DaskRunner(scheduler) if scheduler else LocalRunner(workers)
     out = Path(out_dir).resolve()
     cases_dir = out / "cases"
     cases_dir.mkdir(parents=True, exist_ok=True)
@@ -208,21 +201,13 @@ class LocalRunner:
             f"in this process and {self.workers - 1} worker process{'es' if self.workers > 2 else ''}"
         self.pool: list[_Worker] = []
 
-    def prefork(self) -> None:
-        """Fork the workers now, before the sweep file is read (Linux; else nothing): they set numba up while
-        this process reads the files. Stop them with :meth:`close` if the sweep does not run."""
-        if self.workers > 1 and not self.pool and _can_fork():
-            self._start("fork", None)
-
     def run(self, cases, mcap_dir, check):
         queue = deque(_longest_first(cases))
         self.mcap_dir = mcap_dir
-        fork = bool(self.pool) or _can_fork()
-        if self.pool:
-            pass  # forked as the sweep started (prefork)
-        elif self.workers > 1 and len(queue) >= 2 and fork:
-            warm_up(queue[0])  # modules, input files, compiled code: the copies of this process are warm at once
-            check()
+        fork = _can_fork()
+        if self.workers > 1 and len(queue) >= 2 and fork:
+            # copies of this process, which has its modules and the sweep's files; each loads the compiled
+            # code on its first case, at the same time as the others
             self._start("fork", None)
         elif self.workers > 1 and len(queue) >= 3:
             self._start("spawn", queue[0])

@@ -2,8 +2,7 @@
 
 It ignores SIGINT (Ctrl-C reaches every process of the terminal's group; the
 parent decides and stops the workers), warms up on the sweep's first case
-when it was spawned (a worker forked as the sweep starts sets numba up while
-its parent reads the sweep file),
+when it was spawned (a forked worker is a copy of the warm parent),
 says ``("ready",)``, then runs each ``(case, mcap_dir)`` it receives and sends
 ``("done", case.index, record)``, until it receives None or its pipe closes.
 """
@@ -11,7 +10,6 @@ says ``("ready",)``, then runs each ``(case, mcap_dir)`` it receives and sends
 from __future__ import annotations
 
 import signal
-import sys
 
 
 def main(conn, first_case, others=()) -> None:
@@ -23,10 +21,6 @@ def main(conn, first_case, others=()) -> None:
 
     if first_case is not None:  # a spawned worker; a forked one is a copy of a warm process
         warm_up(first_case)
-    elif "taxi_sim.simulation" not in sys.modules:  # forked before the sweep was read: numba's set-up now
-        from ..kernels.strut import ready
-
-        ready()
     conn.send(("ready",))
     while True:
         try:
