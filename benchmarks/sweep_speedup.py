@@ -97,6 +97,11 @@ def measure(sweep: Path, repeats: int, workers=(1, 2), variants=tuple(VARIANTS))
     for r in rows:
         base = next(b for b in rows if b["variant"] == r["variant"] and b["workers"] == 1)
         r["speedup"] = base["wall_s"] / r["wall_s"]
+        # the runs alternate: run k of each worker count saw about the same load, so the ratio per pair is
+        # steadier than the ratio of the medians when the machine's load drifts
+        pairs = [b / x for b, x in zip(base["wall_s_runs"], r["wall_s_runs"])]
+        r["paired_speedup_median"] = statistics.median(pairs)
+        r["paired_speedups"] = pairs
         # What an idle machine with w cores would give: the one-worker run is all serial CPU; with w workers
         # its start-up (process CPU less the cases' CPU) stays serial and the cases' CPU splits w ways.
         r["idle_estimate"] = base["cpu_s"] / ((base["cpu_s"] - base["case_cpu_s"]) + r["case_cpu_s"] / r["workers"])
@@ -116,10 +121,13 @@ def table(report) -> str:
              f"{report['machine']['cores_available_after']:.2f} after (2.00 on an idle machine): the speed-up cannot "
              "exceed that",
              f"  {'variant':<8}{'workers':>8}{'cases':>7}{'wall [s]':>10}{'CPU [s]':>10}{'case CPU [s]':>14}"
-             f"{'speed-up':>10}{'idle est.':>11}", "  " + "-" * 78]
+             f"{'speed-up':>10}{'paired':>8}{'idle est.':>11}", "  " + "-" * 86]
     for r in report["rows"]:
         lines.append(f"  {r['variant']:<8}{r['workers']:>8}{r['cases']:>7}{r['wall_s']:>10.2f}{r['cpu_s']:>10.2f}"
-                     f"{r['case_cpu_s']:>14.2f}{r['speedup']:>10.2f}{r['idle_estimate']:>11.2f}")
+                     f"{r['case_cpu_s']:>14.2f}{r['speedup']:>10.2f}{r['paired_speedup_median']:>8.2f}"
+                     f"{r['idle_estimate']:>11.2f}")
+    lines.append("  speed-up: ratio of the median walls; paired: median of the ratios of runs made one after the "
+                 "other")
     return "\n".join(lines)
 
 

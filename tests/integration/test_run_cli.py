@@ -100,6 +100,21 @@ def test_cli_run_writes_mcap_and_prints_summary(tmp_path, capsys):
     assert read_mcap(out).metadata["scenario"]["tire_model"] == "spring"
 
 
+def test_cli_full_precision_writes_the_exact_doubles(tmp_path):
+    """--full-precision: the file's numbers are the run's doubles, bit for bit; by default they are rounded."""
+    exact, rounded = tmp_path / "exact.mcap", tmp_path / "rounded.mcap"
+    args = ["run", str(DATA / "scenario-bump.yaml"), "--rate", "200 Hz", "--quiet"]
+    assert main([*args, "--output", str(exact), "--full-precision"]) == 0
+    assert main([*args, "--output", str(rounded)]) == 0
+    e, r = read_mcap(exact), read_mcap(rounded)
+    assert e.metadata["scenario"]["output_significant_bits"] == "52"
+    assert r.metadata["scenario"]["output_significant_bits"] == str(TIME_HISTORY_BITS)
+    f = e["/strut/nose"]["force_N"]
+    np.testing.assert_array_equal(r["/strut/nose"]["force_N"], _rounded(f, TIME_HISTORY_BITS))
+    low = f.view(np.uint64) & np.uint64((1 << (52 - TIME_HISTORY_BITS)) - 1)
+    assert np.count_nonzero(low) > 0.9 * f.size  # the exact file keeps bits the rounded one drops
+
+
 def test_cli_run_subprocess_exit_codes(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text((DATA / "scenario-flat.yaml").read_text().replace("speed: 60 kn", "speed: 60 furlongz")

@@ -5,10 +5,11 @@ longest first; with ``workers`` = N > 1 it also has N - 1 worker processes,
 each started once, which take cases one after the other for the rest of the
 sweep (two in hand, so that none waits for this process):
 
-* on Linux (one thread), with two cases or more, it forks N - 1 copies of
-  itself before its first case: they have its modules and the sweep's input
-  files at once, and load the compiled code on their first case while this
-  process loads it for its own. A fork and its stop cost a few milliseconds
+* on Linux (one thread), with two cases or more, it loads what the cases
+  need (:func:`.case.warm_up` on a case of each tire model: modules, input
+  files, compiled code, the spring model's curve fit), then forks N - 1
+  copies of itself before its first case: they are warm at once and take
+  their first cases at once. A fork and its stop cost a few milliseconds
   (:data:`WORKER_FORK_S`), less than any case, so the pool is worth it whenever
   there is a second case;
 * elsewhere (or with ``TAXI_SIM_SWEEP_START=spawn``) it spawns them at the
@@ -39,7 +40,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import InputError
-from .case import run_case
+from .case import run_case, warm_up
 from .results import write_results
 
 #: Wall time [s] before a spawned worker's first case on the 2-core machine (interpreter, imports, compiled
@@ -206,8 +207,11 @@ class LocalRunner:
         self.mcap_dir = mcap_dir
         fork = _can_fork()
         if self.workers > 1 and len(queue) >= 2 and fork:
-            # copies of this process, which has its modules and the sweep's files; each loads the compiled
-            # code on its first case, at the same time as the others
+            # modules, input files and compiled code, for each tire model of the sweep (with the spring model's
+            # curve fit and the scipy it imports): the copies of this process are warm at once
+            for case in {c.scenario.tire_model: c for c in reversed(queue)}.values():
+                warm_up(case)
+                check()
             self._start("fork", None)
         elif self.workers > 1 and len(queue) >= 3:
             self._start("spawn", queue[0])
