@@ -179,7 +179,12 @@ class AircraftModel:
                                  file=ac.path or None, key=f"struts.{st.name}.stroke")
         tire_load = (f0[self.wheel_strut] + self.unsprung_mass[self.wheel_strut] * G0) \
             / self.wheels_per_strut[self.wheel_strut]
-        deflection = np.array([self._static_deflection(i, tire_load[i]) for i in range(self.n_wheels)])
+        solved = {}  # wheels with the same tire and load (a strut's pair, the two sides) share one root
+        for i in range(self.n_wheels):
+            key = (id(self.tires.tires[i]), float(tire_load[i]))
+            if key not in solved:
+                solved[key] = self._static_deflection(i, tire_load[i])
+        deflection = np.array([solved[(id(self.tires.tires[i]), float(tire_load[i]))] for i in range(self.n_wheels)])
         axle = self.outside_radius - deflection
         zu0 = np.array([axle[self.wheel_strut == i].mean() for i in range(self.n_struts)])
         self.static_force = f0
