@@ -208,7 +208,7 @@ class LocalRunner:
         fork = _can_fork()
         if self.workers > 1 and len(queue) >= 2 and fork:
             # modules, input files and compiled code, for each tire model of the sweep (with the spring model's
-            # curve fit and the scipy it imports): the copies of this process are warm at once
+            # curve fit): the copies of this process are warm at once
             for case in {c.scenario.tire_model: c for c in reversed(queue)}.values():
                 warm_up(case)
                 check()

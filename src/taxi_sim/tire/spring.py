@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..kernels import tire as kernels
+from ..simplex import nelder_mead
 from .loads import TireLoads, loads_from_rows
 from .params import TireParameters
 
@@ -36,8 +37,6 @@ def fit_four_part(deflection, load, fixed_nodes):
     ndarray, shape (PARTS + 1, 2)
         [deflection, load] nodes.
     """
-    from scipy.optimize import minimize
-
     fixed = sorted(float(f) for f in fixed_nodes)
     free = PARTS + 1 - 1 - len(fixed)  # the origin is a node too
     first = fixed[0]
@@ -54,11 +53,11 @@ def fit_four_part(deflection, load, fixed_nodes):
 
     best = None
     for start in ([-1.0, 1.0], [0.0, 1.5], [-1.5, 0.0]):
-        res = minimize(error, np.array(start[:free]), method="Nelder-Mead",
-                       options={"xatol": 1e-6, "fatol": 1e-12 * float(np.sum(load ** 2)), "maxiter": 2000})
-        if best is None or res.fun < best.fun:
-            best = res
-    d = nodes_from(best.x)
+        x, fun = nelder_mead(error, np.array(start[:free]), xatol=1e-6, fatol=1e-12 * float(np.sum(load ** 2)),
+                             maxiter=2000)
+        if best is None or fun < best[1]:
+            best = (x, fun)
+    d = nodes_from(best[0])
     return np.column_stack([d, np.interp(d, deflection, load)])
 
 
