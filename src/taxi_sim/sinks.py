@@ -43,7 +43,7 @@ except ImportError:  # pragma: no cover - not POSIX
 #: Significant mantissa bits of the numbers in a time history (of 52): a relative rounding of at most
 #: 2**-29 = 1.9e-9 (nine significant digits), 500 times finer than the solver's rtol 1e-6. The low bits,
 #: only the integration's noise, become zeros, which compress: the 120-s, 1-kHz rough run's file is
-#: 181 MB at 36 bits and 140 MB at 28 (benchmarks/long_run.py); --full-precision writes exact doubles.
+#: 231 MB exact, 181 MB at 36 bits, 140 MB at 28 (benchmarks/long_run.py); --full-precision writes exact doubles.
 TIME_HISTORY_BITS = 28
 
 

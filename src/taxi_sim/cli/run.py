@@ -33,7 +33,7 @@ def register(sub) -> None:
     r.add_argument("--full-precision", action="store_true",
                    help="write every number of the time history as the exact double; by default each is rounded "
                         "to 28 significant bits (relative 1.9e-9, nine digits, 500 times finer than the solver's "
-                        "tolerance), which makes the file about a quarter smaller")
+                        "tolerance), which makes the file about 40 %% smaller")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress, no summary")
     r.add_argument("--units", choices=("us", "si"), default="us", help="units of the summary (default us)")
     r.add_argument("--criterion", help="ride-quality criterion for the exceedances, e.g. '0.3 g' (default: the "
