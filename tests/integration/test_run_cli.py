@@ -167,3 +167,20 @@ def test_check_command(capsys):
     assert main(["check", *files]) == 0
     out = capsys.readouterr().out
     assert out.count(": ok") == 4
+
+
+def test_the_rounding_the_docs_and_help_state_is_the_sinks(capsys):
+    """README, --help and docs/performance.md say TIME_HISTORY_BITS and its relative bound, as the sink does."""
+    import re
+
+    bound = f"{2.0 ** -(TIME_HISTORY_BITS + 1):.1e}".replace("e-0", "e-")
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    help_text = capsys.readouterr().out
+    root = Path(__file__).resolve().parents[2]
+    for name, text in (("--help", help_text), ("README.md", (root / "README.md").read_text()),
+                       ("docs/performance.md", (root / "docs" / "performance.md").read_text())):
+        text = " ".join(text.split())
+        assert f"{TIME_HISTORY_BITS} significant bits" in text, name
+        assert bound in text, (name, bound)
+        assert not re.search(r"\b(?!%d\b)\d\d significant bits" % TIME_HISTORY_BITS, text), name
