@@ -55,3 +55,21 @@ def test_compiled_kernels_start_without_scipy_linalg():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=ENV)
     assert r.returncode == 0, r.stderr[-2000:]
     assert float(r.stdout) == 5.0  # numba's own linear algebra still compiles once scipy.linalg is wanted
+
+
+def test_a_run_imports_no_scipy(tmp_path):
+    """A whole `taxi-sim run` of the bench-mark (to a file) loads no scipy module: not the IRI's matrix
+    exponential through the ride sink's package, not numba's start-up checks, not LAPACK for the
+    stick-slip solve."""
+    out = tmp_path / "bm.mcap"
+    code = ("import sys; import taxi_sim.cli as cli; cli.CONSOLE = True; "
+            "rc = cli.main(['run', sys.argv[1], '-o', sys.argv[2]]); "
+            "print('RC', rc); print('MODULES', ' '.join(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('scipy', 'numba'))))")
+    r = subprocess.run([sys.executable, "-c", code, str(SCENARIO), str(out)], capture_output=True, text=True, env=ENV)
+    assert r.returncode == 0, r.stderr[-2000:]
+    lines = dict(line.split(" ", 1) for line in r.stdout.splitlines() if line.startswith(("RC ", "MODULES ")))
+    assert lines["RC"] == "0" and out.stat().st_size > 100_000
+    modules = lines["MODULES"].split()
+    assert "numba" in modules                               # the run did load the compiled kernels ...
+    assert [m for m in modules if m.split(".")[0] == "scipy"] == []  # ... and no scipy module

@@ -70,10 +70,12 @@ def pack(model, duration: float = 0.0) -> airframe.Packed:
     from ..tire.pneumatic import GAMMA, MAX_LOST_VOLUME_FRACTION
 
     air = pack_airframe(model)
+    work, flags = airframe.stick_work(model.n_struts)
     gear = airframe.Gear(SP=model.SP, PIN=model.PIN, rigging=np.asarray(model.rigging, dtype=float).copy(),
                          unsprung_mass=model.unsprung_mass.astype(float).copy(), damping=bool(model.damping),
                          stiction=bool(getattr(model, "stiction", True)),
-                         stick_D=airframe.stick_matrix(air.T, air.mass, model.unsprung_mass.astype(float)))
+                         stick_D=airframe.stick_matrix(air.T, air.mass, model.unsprung_mass.astype(float)),
+                         stick_work=work, stick_flags=flags)
     nw = model.n_wheels
     tires = model.tires
     if model.tire_model == "pneumatic":

@@ -25,7 +25,7 @@ from pathlib import Path
 #: would cost more than the evaluations).  Set only through :func:`use_python`.
 PYTHON = False
 
-_KERNELS = ("airframe", "dopri", "steppeaks", "strut", "tire")
+_KERNELS = ("airframe", "dopri", "spd", "steppeaks", "strut", "tire")
 
 
 def use_python() -> bool:
@@ -64,7 +64,6 @@ def njit(*args, **kwargs):
             return args[0]
         return lambda f: f
     if not _configured:
-        sys.meta_path.insert(0, _NoBlasCheck())  # before numba's import
         import numba
 
         if not os.environ.get("NUMBA_CACHE_DIR"):
@@ -76,21 +75,30 @@ def njit(*args, **kwargs):
 
 
 class _NoBlasCheck:
-    """An import hook that refuses ``scipy.linalg`` to numba's start-up check for BLAS, and only to it.
+    """An import hook that refuses scipy to two checks numba makes at its start-up, and only to them.
 
-    numba's one-time set-up (on the first compiled call) imports
-    ``numba.np.arraymath``, whose ``_check_blas`` imports scipy.linalg.cython_blas, and with it
-    all of scipy.linalg (0.1-0.3 s), only to know whether ``np.dot`` and its kin may call
-    BLAS; no kernel here uses them (numba then uses its own loop for the few that would). Any
-    other import of scipy.linalg, numba's own when it compiles a linear-algebra call included,
-    goes through as usual.
+    ``import numba`` imports scipy (``numba._ensure_critical_deps``) only to refuse a scipy older
+    than 1.0 (this package requires a newer one), and numba's one-time set-up (on the first
+    compiled call) imports ``numba.np.arraymath``, whose ``_check_blas`` imports
+    scipy.linalg.cython_blas, and with it all of scipy.linalg (0.1-0.3 s), only to know whether
+    ``np.dot`` and its kin may call BLAS; no kernel here uses them (numba then uses its own loop
+    for the few that would).  Both checks take an ImportError as "no scipy" and go on.  Any other
+    import of scipy, numba's own when it compiles a linear-algebra call included, goes through as
+    usual: a run imports no scipy module at all.
     """
 
+    #: (module, function) of the checks refused.
+    CHECKS = {("numba", "_ensure_critical_deps"), ("numba.np.arraymath", "_check_blas")}
+
     def find_spec(self, name, path=None, target=None):
-        if name == "scipy.linalg":
+        if name == "scipy" or name.startswith("scipy."):
             f = sys._getframe(1)
             while f is not None:
-                if f.f_code.co_name == "_check_blas" and f.f_globals.get("__name__") == "numba.np.arraymath":
-                    raise ImportError("scipy.linalg is not loaded for numba's start-up check (taxi_sim.kernels)")
+                if (f.f_globals.get("__name__"), f.f_code.co_name) in self.CHECKS:
+                    raise ImportError(f"{name} is not loaded for numba's start-up checks (taxi_sim.kernels)")
                 f = f.f_back
         return None
+
+
+if not any(isinstance(h, _NoBlasCheck) for h in sys.meta_path):  # before any import of numba here
+    sys.meta_path.insert(0, _NoBlasCheck())

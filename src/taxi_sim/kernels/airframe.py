@@ -19,6 +19,7 @@ import numpy as np
 from . import njit
 
 from . import strut as strut_law
+from .spd import solve_sub
 from .tire import N_ROWS, pneumatic_one, spring_one
 
 # Rows of the per-strut output array (strut_out): the strut law's parts (strut.TOTAL..STOP) after
@@ -67,6 +68,8 @@ class Gear(NamedTuple):
     damping: bool
     stiction: bool = True         # Karnopp stick-slip seal friction (S5); False: the smoothed law (trim)
     stick_D: np.ndarray = np.zeros((0, 0))  # (n_struts, n_struts) stick_matrix of the airframe (empty: computed)
+    stick_work: np.ndarray = np.zeros((0, 0))  # stick()'s work arrays (stick_work; empty: made per call)
+    stick_flags: np.ndarray = np.zeros((0, 0), dtype=np.int64)
 
 
 class Tires(NamedTuple):
@@ -115,7 +118,12 @@ class Longitudinal(NamedTuple):
 
 
 class Packed(NamedTuple):
-    """Everything the compiled right-hand side reads."""
+    """Everything the compiled right-hand side reads.
+
+    It also holds work arrays the evaluations write (each wheel's window hint, the stick-slip
+    solve's ``gear.stick_work``): one thread evaluates a Packed at a time (a run's integrator
+    thread does all of its evaluations); another thread packs its own.
+    """
 
     air: Airframe
     gear: Gear
@@ -309,6 +317,21 @@ def stick_matrix(T, mass, unsprung_mass):
     return D
 
 
+# Work arrays of the stick-slip solve (stick_work): after the ns rows of the Cholesky factor, one
+# row each of sliding friction, breakout, need, friction and right-hand side; the flags hold the
+# system's strut indices and each strut's state (free, sticking, sliding after all).
+W_SLIDE, W_BREAKOUT, W_NEED, W_F, W_B = range(5)
+W_ROWS = 5
+F_INDEX, F_STATE = range(2)
+F_ROWS = 2
+S_FREE, S_STICK, S_FIXED = 0, 1, 2
+
+
+def stick_work(ns):
+    """Fresh work arrays of :func:`stick` for ns struts: floats (ns + W_ROWS, ns), flags (F_ROWS, ns)."""
+    return np.zeros((ns + W_ROWS, ns)), np.zeros((F_ROWS, ns), dtype=np.int64)
+
+
 @njit(cache=True)
 def stick(A, G, y, acc, strut_out):
     """Karnopp stick-slip of the seal and bearing friction (S5): the friction of struts in the stick window.
@@ -320,67 +343,66 @@ def stick(A, G, y, acc, strut_out):
     s''_0 the stroke accelerations without it.  A strut that would need more
     than its breakout F_s slides instead at -F_c sign (the tendency), the
     others solved again.  Adds f to the struts' forces and the accelerations.
+
+    The system is symmetric positive definite and solved by Cholesky in G's
+    work arrays (:mod:`.spd`, :func:`stick_work`): no allocation per evaluation.
     """
     ns = A.T.shape[0]
     na = A.T.shape[1]
-    n = na + ns
     SP = G.SP
-    cand = np.zeros(ns, dtype=np.bool_)
-    slide = np.zeros(ns)
-    breakout = np.zeros(ns)
+    work, flag = G.stick_work, G.stick_flags
+    if work.shape[0] != ns + W_ROWS or flag.shape[0] != F_ROWS:  # a Gear built without them
+        work, flag = np.zeros((ns + W_ROWS, ns)), np.zeros((F_ROWS, ns), dtype=np.int64)
+    slide, breakout, need, f, b = work[ns + W_SLIDE], work[ns + W_BREAKOUT], work[ns + W_NEED], \
+        work[ns + W_F], work[ns + W_B]
+    idx, state = flag[F_INDEX], flag[F_STATE]
     m = 0
     for i in range(ns):
+        state[i] = S_FREE
+        f[i] = 0.0
         sd = strut_out[R_STROKE_RATE, i]
         if abs(sd) <= strut_law.STICK_VELOCITY:
             slide[i], breakout[i] = strut_law.friction_levels(i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
             if breakout[i] > 0.0 or slide[i] > 0.0:
-                cand[i] = True
+                state[i] = S_STICK
                 m += 1
     if m == 0:
         return
     # stroke accelerations without the sticking friction, and what it needs
-    need = np.zeros(ns)
     for i in range(ns):
-        if cand[i]:
+        if state[i] == S_STICK:
             za = 0.0
             for k in range(na):
                 za += A.T[i, k] * acc[k]
             need[i] = acc[na + i] - za + strut_out[R_STROKE_RATE, i] / strut_law.STICK_TIME
     D = G.stick_D if G.stick_D.shape[0] == ns else stick_matrix(A.T, A.mass, G.unsprung_mass)
-    f = np.zeros(ns)
-    fixed = np.zeros(ns, dtype=np.bool_)   # sliding after all: friction fixed at -F_c sign(tendency)
     for _ in range(ns):
-        idx = np.empty(m, dtype=np.int64)
         c = 0
         for i in range(ns):
-            if cand[i] and not fixed[i]:
+            if state[i] == S_STICK:
                 idx[c] = i
                 c += 1
         if c == 0:
             break
-        Dm = np.empty((c, c))
-        b = np.empty(c)
         for a in range(c):
             i = idx[a]
             b[a] = need[i]
             for j in range(ns):
-                if fixed[j]:
+                if state[j] == S_FIXED:
                     b[a] -= D[i, j] * f[j]
-            for e in range(c):
-                Dm[a, e] = D[i, idx[e]]
-        x = np.linalg.solve(Dm, b)
+        solve_sub(D, idx, c, work, b)
         worst, over = -1, 0.0
         for a in range(c):
             i = idx[a]
-            f[i] = x[a]
-            if abs(x[a]) - breakout[i] > over:
-                worst, over = i, abs(x[a]) - breakout[i]
+            f[i] = b[a]
+            if abs(b[a]) - breakout[i] > over:
+                worst, over = i, abs(b[a]) - breakout[i]
         if worst < 0:
             break
-        fixed[worst] = True
+        state[worst] = S_FIXED                 # sliding after all: friction fixed at -F_c sign(tendency)
         f[worst] = slide[worst] if f[worst] > 0.0 else -slide[worst]
     for i in range(ns):
-        if not cand[i]:
+        if state[i] == S_FREE:
             continue
         strut_out[R_FRICTION, i] = f[i]
         strut_out[R_FORCE, i] += f[i]

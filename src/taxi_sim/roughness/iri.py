@@ -43,7 +43,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
-from scipy.linalg import expm
 
 #: Golden-car parameters per unit sprung mass (TP 46; E1926 section 7.2): tire k1 [1/s^2],
 #: suspension k2 [1/s^2], damping c [1/s], unsprung-to-sprung mass ratio mu.
@@ -81,6 +80,8 @@ def transition(dx: float):
 
     ``ST = exp(A dx / V)``, ``PR = A^-1 (ST - I) B``: one interval of constant input slope.
     """
+    from scipy.linalg import expm  # here: importing scipy.linalg costs 0.1-0.2 s
+
     a, b = quarter_car_matrices()
     st = expm(a * (dx / IRI_SPEED))
     pr = np.linalg.solve(a, (st - np.eye(4)) @ b)
