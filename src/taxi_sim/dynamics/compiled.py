@@ -74,7 +74,8 @@ def pack(model, duration: float = 0.0) -> airframe.Packed:
     gear = airframe.Gear(SP=model.SP, PIN=model.PIN, rigging=np.asarray(model.rigging, dtype=float).copy(),
                          unsprung_mass=model.unsprung_mass.astype(float).copy(), damping=bool(model.damping),
                          stiction=bool(getattr(model, "stiction", True)),
-                         stick_D=airframe.stick_matrix(air.T, air.mass, model.unsprung_mass.astype(float)),
+                         stick_D=kernels.plain(airframe.stick_matrix)(air.T, air.mass,
+                                                                      model.unsprung_mass.astype(float)),
                          stick_work=work, stick_flags=flags)
     nw = model.n_wheels
     tires = model.tires
@@ -90,7 +91,8 @@ def pack(model, duration: float = 0.0) -> airframe.Packed:
     crest = np.full(len(px), np.inf)  # no crest: every window whole (the spring model never reads it)
     if not (model.tire_model == "spring" or kernels.PYTHON):  # a plain-Python pass would cost more than it saves
         for a, b in sorted(set(zip(lo.tolist(), hi.tolist()))):  # each profile once
-            crest[a:b] = window_crests(px[a:b], pz[a:b], crest_span)
+            crests = kernels.plain(window_crests) if b - a <= kernels.PLAIN_SIZE else window_crests
+            crest[a:b] = crests(px[a:b], pz[a:b], crest_span)
     tp = airframe.Tires(spring=model.tire_model == "spring", strut=model.wheel_strut.astype(np.int64),
                         offset_x=model.wheel_offset_x.astype(float).copy(), p_lo=lo, p_hi=hi,
                         hint=np.zeros(nw, dtype=np.int64), px=px, pz=pz, crest=crest,

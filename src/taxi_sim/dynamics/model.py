@@ -23,6 +23,7 @@ import numpy as np
 from ..aircraft import G0, Aircraft, parked_strut_loads
 from ..errors import InputError
 from ..numerics.roots import bracketed_root
+from ..kernels import PLAIN_SIZE, plain
 from ..kernels import strut as strut_law
 from ..kernels.tire import njit
 from ..tire import make_tire_set
@@ -151,7 +152,7 @@ class AircraftModel:
         from .compiled import pack_airframe
         from ..kernels.airframe import aero_loads
 
-        return tuple(float(v) for v in aero_loads(pack_airframe(self), float(speed)))
+        return tuple(float(v) for v in plain(aero_loads)(pack_airframe(self), float(speed)))
 
     def _braked_wheels(self) -> np.ndarray:
         """1.0 for each braked wheel of a landing roll (default: every wheel off the nose strut), else 0."""
@@ -196,7 +197,7 @@ class AircraftModel:
         self.strut = StrutLimits(self.SP)
         stroke0 = np.empty(self.n_struts)
         for i, st in enumerate(ac.struts):
-            preload = float(strut_law.air_force(i, 0.0, self.SP))
+            preload = float(plain(strut_law.air_force)(i, 0.0, self.SP))
             if f0[i] <= preload:
                 raise InputError(
                     f"strut {st.name!r}: the parked load {f0[i]:.0f} N is below the top-out preload "
@@ -227,7 +228,8 @@ class AircraftModel:
     def _parked_stroke(self, i: int, force: float) -> float:
         """The stroke at which strut i's air spring (the kernel's S1) carries ``force``."""
         top = float(self.SP[strut_law.MAX_AIR, i])
-        f = lambda s: strut_law.air_force(i, s, self.SP) - force  # noqa: E731
+        air_force = plain(strut_law.air_force)
+        f = lambda s: air_force(i, s, self.SP) - force  # noqa: E731
         if f(top) < 0:
             return top * 1.0001 + 1.0
         return bracketed_root(f, 0.0, top, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
@@ -335,7 +337,8 @@ def simplified(x, z, tolerance: float = SIMPLIFY_TOLERANCE):
     if len(x) < 3:
         return x, z
     keep = np.zeros(len(x), dtype=np.bool_)
-    _douglas_peucker(x, z, tolerance, keep)
+    # a short profile (a vertex list, features) in Python: loading the machine code would cost more
+    (plain(_douglas_peucker) if len(x) <= PLAIN_SIZE else _douglas_peucker)(x, z, tolerance, keep)
     return np.ascontiguousarray(x[keep]), np.ascontiguousarray(z[keep])
 
 

@@ -34,6 +34,7 @@ class CompiledStepper:
         from . import compiled
         from ..kernels import dopri
         from ..analysis.peaks import CRITERION_G, judged_indices, quantity_tolerances
+        from ..kernels import plain
         from ..kernels.airframe import q_offsets, quantities
 
         self.c, self.d = compiled, dopri
@@ -61,13 +62,20 @@ class CompiledStepper:
         if not self.SKIP_STEPS:
             self.qcap[:] = -np.inf
         self.trace = np.empty((self.TRACE_ROWS, 1 + len(self.judge)))
-        self._quantities = quantities
+        self._quantities = plain(quantities)  # once per run: loading its machine code would cost more
 
     def _start(self):
         """State derivative, starting step, and the peaks and trace at t = 0."""
         c, d, sc = self.c, self.d, self.scenario
-        calls = self.counts[d.C_TIRE_CALLS:d.C_TIRE_CALLS + 1]
-        c.airframe.rhs(0.0, self.y, self.P, self.f, self.wbuf, self.sbuf, calls)
+        # dy/dt at t = 0 through the output evaluation's entry point (the same forces as the right-hand
+        # side's): one compiled function fewer to load at start-up
+        n = self.model.n
+        acc, w, s = c.evaluate(self.P, np.zeros(1), self.y[None])
+        self.f[:n] = self.y[n:]
+        self.f[n:] = acc[0]
+        self.wbuf[:] = w[0]
+        self.sbuf[:] = s[0]
+        self.counts[d.C_TIRE_CALLS] += self.model.n_wheels
         self.counts[d.C_EVALS] += 1
         Q = np.empty(self.V.shape[1])
         R = np.empty(len(self.model.station_names))

@@ -13,6 +13,7 @@ from ..aircraft import G0
 from .compiled import evaluate, pack
 from ..errors import SimulationError
 from ..kernels import airframe as kf
+from ..kernels import plain
 from ..kernels import strut as strut_law
 from ..kernels.tire import DEFLECTION
 
@@ -109,7 +110,7 @@ def trim(model, t: float = 0.0, friction_limit: bool = True) -> Trim:
     nose = model.strut_names.index(model.aircraft.nose_strut.name)
     tire_v = w[0].copy()
     nose_load = tire_v[model.wheel_strut == nose].sum()
-    lift = float(kf.aero_loads(P.air, float(model.motion.speed(t)))[0])
+    lift = float(plain(kf.aero_loads)(P.air, float(model.motion.speed(t)))[0])
     return Trim(position=x, residual=res, strut_force=s[kf.R_FORCE].copy(), stroke=s[kf.R_STROKE].copy(),
                 air_pressure=s[kf.R_AIR] / area, tire_vertical=tire_v, tire_deflection=w[DEFLECTION].copy(),
                 lift=lift, nose_share=float(nose_load / tire_v.sum()), pitch=float(x[1]), roll=float(x[2]),

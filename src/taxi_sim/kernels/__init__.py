@@ -56,6 +56,20 @@ def _cache_dir() -> str:
 _configured = False
 
 
+#: Inputs of at most this many elements (a profile's vertices) are cheap enough for :func:`plain`.
+PLAIN_SIZE = 200
+
+
+def plain(f):
+    """The plain-Python function of the kernel ``f`` (``f`` itself with :data:`PYTHON`).
+
+    For a one-off call from Python on small inputs of a kernel that calls no other kernel:
+    loading its machine code from numba's cache (each entry point 3-15 ms at start-up) would
+    cost more than running it.  The same operations in the same order: the same results.
+    """
+    return getattr(f, "py_func", f)
+
+
 def njit(*args, **kwargs):
     """numba's ``njit`` (its cache in :func:`_cache_dir`), or, with :data:`PYTHON`, no decorator at all."""
     global _configured

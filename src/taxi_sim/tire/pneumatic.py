@@ -199,12 +199,22 @@ def _flat(coeffs, deflection):
     return _kernel(coeffs, _FLAT_X, _FLAT_Z, np.zeros(len(deflection)), coeffs.R0 - np.asarray(deflection, float))
 
 
+def _read_only(a):
+    """A read-only view of the array ``a`` (no copy)."""
+    v = a.view()
+    v.flags.writeable = False
+    return v
+
+
 def _kernel(c, px, pz, xs, zs):
     """The compiled model for n wheels (Eqs. 1-3, 11, 12, 17, 22, 26-29): loads and P_p + P_c (Eq. 22)."""
     xs = np.ascontiguousarray(xs, dtype=float)
     px, pz = kernels.level_ends(px, pz, (xs.min(initial=0.0), xs.max(initial=0.0)))
     zs = np.ascontiguousarray(zs, dtype=float)
     out = np.empty((kernels.N_ROWS, len(xs)))
+    # read-only views, whatever the caller's arrays (a profile's padded arrays are read-only, a
+    # broadcast axle height too): one compiled signature to load, not one per mix of flags
+    px, pz, xs, zs = (_read_only(a) for a in (px, pz, xs, zs))
     kernels.pneumatic_kernel(px, pz, xs, zs, c.R0, c.rb, c.area_scale, c.volume_scale, c.force_scale, c.p_abs0,
                              c.p_amb, c.p_carcass, MAX_LOST_VOLUME_FRACTION, GAMMA, out)
     return loads_from_rows(out), out[kernels.PRESSURE] + c.p_carcass
