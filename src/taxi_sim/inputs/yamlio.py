@@ -51,16 +51,15 @@ class LineList(list):
     start_line: int | None = None
 
 
-class _Loader(yaml.SafeLoader):
-    """PyYAML's safe loader, with lines kept, a nesting limit and an alias-expansion limit."""
+class _Limits:
+    """Lines kept, a nesting limit and an alias-expansion limit, for a loader built on PyYAML's composer."""
 
-    def __init__(self, text, source_path=None):
+    def _start(self, source_path):
         self.source_path = source_path
         self.duplicate = None
         self._depth = 0
         self._sizes = {}
         self._expanded = 0
-        super().__init__(text)
 
     def compose_node(self, parent, index):
         if self.check_event(yaml.events.AliasEvent):
@@ -87,6 +86,40 @@ class _Loader(yaml.SafeLoader):
             self._sizes[id(node)] = 1 + sum(self._sizes.get(id(k), 1) + self._sizes.get(id(v), 1)
                                             for k, v in node.value)
         return node
+
+
+class _Loader(_Limits, yaml.SafeLoader):
+    """PyYAML's safe loader, with lines kept, a nesting limit and an alias-expansion limit."""
+
+    def __init__(self, text, source_path=None):
+        self._start(source_path)
+        super().__init__(text)
+
+
+try:
+    from yaml._yaml import CParser as _CParser  # libyaml's scanner and parser (PyYAML built with it)
+except ImportError:  # pragma: no cover - a PyYAML without libyaml
+    _CParser = None
+
+if _CParser is not None:
+    class _FastLoader(_Limits, yaml.composer.Composer, _CParser, yaml.constructor.SafeConstructor,
+                      yaml.resolver.Resolver):
+        """:class:`_Loader` on libyaml's parser events: the same composer (limits), constructors and resolver.
+
+        Scanning and parsing take most of a file's loading in pure Python (about 6x longer); the
+        nodes, marks and values are the same.  Used for a file the pure-Python reader would accept
+        character by character; any YAML error sends the file to :class:`_Loader`, whose messages
+        are the ones a user gets.
+        """
+
+        def __init__(self, text, source_path=None):
+            self._start(source_path)
+            _CParser.__init__(self, text)
+            yaml.composer.Composer.__init__(self)
+            yaml.constructor.SafeConstructor.__init__(self)
+            yaml.resolver.Resolver.__init__(self)
+else:  # pragma: no cover
+    _FastLoader = None
 
 
 def _construct_mapping(loader, node):
@@ -155,9 +188,29 @@ def _construct_int(loader, node):
     return loader.construct_yaml_int(node)
 
 
-_Loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
+for _cls in (_Loader, _FastLoader):
+    if _cls is not None:
+        _cls.add_constructor("tag:yaml.org,2002:int", _construct_int)
+        _cls.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+        _cls.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
+
+
+def _compose(text, path):
+    """(loader, data) of ``text``: libyaml's parser when it is there and the text is one the pure-Python
+    reader accepts, else (and on any YAML error, to raise it with PyYAML's own words) the pure-Python one."""
+    if _FastLoader is not None and not yaml.reader.Reader.NON_PRINTABLE.search(text):
+        loader = _FastLoader(text, path)
+        try:
+            return loader, loader.get_single_data()
+        except yaml.YAMLError:
+            pass
+        finally:
+            loader.dispose()
+    loader = _Loader(text, path)
+    try:
+        return loader, loader.get_single_data()
+    finally:
+        loader.dispose()
 
 
 def load_yaml(path, what: str = "file") -> "Section":
@@ -187,10 +240,8 @@ def load_yaml(path, what: str = "file") -> "Section":
         line = text[:text.index("\0")].count("\n") + 1
         raise InputError(f"holds a NUL character; expected {_article(what)} {what} (YAML text)", file=str(path),
                          line=line)
-    loader = None
     try:
-        loader = _Loader(text, str(path))
-        data = loader.get_single_data()
+        loader, data = _compose(text, str(path))
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
@@ -206,9 +257,6 @@ def load_yaml(path, what: str = "file") -> "Section":
                          "(YAML text)", file=str(path), line=line) from None
     except yaml.YAMLError as exc:
         raise InputError(f"YAML error: {' '.join(str(exc).split())[:200]}", file=str(path)) from None
-    finally:
-        if loader is not None:
-            loader.dispose()
     if loader.duplicate is not None:
         _raise_duplicate(data, loader.duplicate, str(path))
     if not isinstance(data, LineDict):
