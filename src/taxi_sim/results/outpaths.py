@@ -33,7 +33,6 @@ from __future__ import annotations
 import contextlib
 import errno
 import os
-import secrets
 from pathlib import Path
 
 from ..errors import InputError
@@ -324,6 +323,8 @@ def _check_name_length(p: Path, fail) -> None:
 
 def temporary_name(path: Path, suffix: str = ".partial") -> Path:
     """A unique name beside ``path``: ``<name>.<pid>.<random>.partial``."""
+    import secrets  # here: a command that writes nothing (check) does not load it
+
     return path.with_name(f"{path.name}.{os.getpid()}.{secrets.token_hex(6)}{suffix}")
 
 
