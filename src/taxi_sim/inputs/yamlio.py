@@ -104,13 +104,9 @@ except ImportError:  # pragma: no cover - a PyYAML without libyaml
 if _CParser is not None:
     class _FastLoader(_Limits, yaml.composer.Composer, _CParser, yaml.constructor.SafeConstructor,
                       yaml.resolver.Resolver):
-        """:class:`_Loader` on libyaml's parser events: the same composer (limits), constructors and resolver.
-
-        Scanning and parsing take most of a file's loading in pure Python (about 6x longer); the
-        nodes, marks and values are the same.  Used for a file the pure-Python reader would accept
-        character by character; any YAML error sends the file to :class:`_Loader`, whose messages
-        are the ones a user gets.
-        """
+        """:class:`_Loader` on libyaml's parser events (the same composer, limits, constructors, resolver,
+        nodes and lines; about 6x faster): used when the pure-Python reader accepts every character; on
+        any YAML error the file goes to :class:`_Loader`, whose messages are the ones a user gets."""
 
         def __init__(self, text, source_path=None):
             self._start(source_path)
