@@ -62,17 +62,18 @@ class CompiledStepper:
         if not self.SKIP_STEPS:
             self.qcap[:] = -np.inf
         self.trace = np.empty((self.TRACE_ROWS, 1 + len(self.judge)))
-        self._quantities = plain(quantities)  # once per run: loading its machine code would cost more
+        # called once per run, at t = 0: loading their machine code would cost more than running them
+        self._quantities, self._record = plain(quantities), plain(dopri.record)
 
     def _start(self):
         """State derivative, starting step, and the peaks and trace at t = 0."""
         c, d, sc = self.c, self.d, self.scenario
         # dy/dt at t = 0 through the output evaluation's entry point (the same forces as the right-hand
         # side's): one compiled function fewer to load at start-up
-        n = self.model.n
+        nd = self.model.n
         acc, w, s = c.evaluate(self.P, np.zeros(1), self.y[None])
-        self.f[:n] = self.y[n:]
-        self.f[n:] = acc[0]
+        self.f[:nd] = self.y[nd:]
+        self.f[nd:] = acc[0]
         self.wbuf[:] = w[0]
         self.sbuf[:] = s[0]
         self.counts[d.C_TIRE_CALLS] += self.model.n_wheels
@@ -81,7 +82,7 @@ class CompiledStepper:
         R = np.empty(len(self.model.station_names))
         self._quantities(self.P, self.f[self.model.n:], self.wbuf, self.sbuf, Q, R)
         self.V[0] = Q
-        n = d.record(0.0, Q, R, self.pk_val, self.pk_t, self.pk_aux, self.judge, self.trace, 0)
+        n = self._record(0.0, Q, R, self.pk_val, self.pk_t, self.pk_aux, self.judge, self.trace, 0)
         h = d.initial_step(0.0, self.y, self.f, self.duration, self.max_step, sc.rtol, sc.atol, self.P,
                            self.wbuf, self.sbuf, self.counts)
         return h, self.trace[:n].copy()
