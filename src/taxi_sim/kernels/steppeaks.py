@@ -27,7 +27,7 @@ C_STEPS, C_EVALS, C_REJECTED, C_TIRE_CALLS, C_PEAK_EVALS, C_PEAK_TIRE_CALLS, C_C
 N_COUNTS = 8
 
 #: Rows of the per-quantity step memory ``V`` of :func:`track_step`.
-V_ROWS = 9
+V_ROWS = 10
 
 #: Interior points of each step at which the tracked quantities are evaluated (fractions of the step).
 PEAK_THETA = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
@@ -37,6 +37,12 @@ REFINE_STEPS = 30
 REFINE_WIDTH = 1e-6
 #: A parabolic step ends the refinement (its value predicted within qtol) only inside a bracket this narrow.
 PARABOLA_BRACKET = 0.1
+#: A refinement also ends once the secants about its bracket bound the extreme (if concave on each side of one
+#: break) within this fraction of qtol, or of BOUND_ROUNDOFF relative (if smaller), above the best point
+#: (see _secant_bound): what it then reports lies within round-off of anything the solution reaches there.
+BOUND_FRACTION = 0.5
+#: ... relative to the best value (at least 1 in the quantity's unit).
+BOUND_ROUNDOFF = 1e-9
 #: A step whose end values stand below every running extreme (and criterion cap) by more than this
 #: multiple of the curvature bound |q''| h^2 / 8 (q'' from the second difference over the last two steps),
 #: less the refinement tolerance qtol, is not searched inside: no new extreme can lie in it. 8 also covers
@@ -208,18 +214,67 @@ def _kink_bound(p, s, V, k, h, h_prev):
 
 
 @njit(cache=True)
-def _refine(k, s, xa, xb, xc, fa, fb, fc, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux,
+def _secant_bound(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr):
+    """The most f can reach inside [xa, xc] if it is concave on each side of one break (inf if that cannot be told).
+
+    The break (a kink, or a jump such as a stick-slip switch) lies in
+    [xa, xb] or in [xb, xc], or there is none (a smooth extreme, concave
+    close enough to it).  A concave piece lies below each of its secants
+    beyond the secant's chord, so with the break in [xb, xc] f stays below
+    the secant through xl, xa carried to xb, the one through xa, xb carried
+    to xc and the one through xc, xr carried back to xb (likewise, mirrored,
+    with the break in [xa, xb]).  A case whose points are not concave on
+    each side (secant slopes not decreasing, e.g. a jump between xb and xc
+    rules out the break in [xa, xb]) is ruled out.  Both outer points must
+    be known (finite) and the five ordered; a bracket across the step
+    boundary (where the fraction of the step changes scale) is not bounded.
+    """
+    if not (math.isfinite(xl) and math.isfinite(xr) and xl < xa < xb < xc < xr):
+        return math.inf
+    if xl < 0.0 < xr:
+        return math.inf
+    m_l, m_ab, m_bc, m_r = (fa - fl) / (xa - xl), (fb - fa) / (xb - xa), (fc - fb) / (xc - xb), (fr - fc) / (xr - xc)
+    # common to both cases: the ends' arms carried inward, and the points
+    common = max(fa, fb, fc, fa + m_l * (xb - xa), fc - m_r * (xc - xb))
+    bound = -math.inf
+    if m_bc >= m_r:  # the break in [xa, xb]: xb, xc, xr on one concave piece
+        bound = max(bound, common, fb - m_bc * (xb - xa))
+    if m_l >= m_ab:  # the break in [xb, xc]: xl, xa, xb on one concave piece
+        bound = max(bound, common, fb + m_ab * (xc - xb))
+    return bound if bound > -math.inf else math.inf
+
+
+@njit(cache=True)
+def _outer(i, s, V, k, h, h_prev):
+    """The points beyond the bracket of point i of the step's five (x, s q each; nan where there is none)."""
+    xl = fl = xr = fr = math.nan
+    if i >= 2:
+        xl, fl = PEAK_THETA[i - 2], s * V[i - 2, k]
+    if i + 2 <= 4:
+        xr, fr = PEAK_THETA[i + 2], s * V[i + 2, k]
+    return xl, fl, xr, fr
+
+
+@njit(cache=True)
+def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux,
             judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo):
     """Refine the extreme of s q_k from the bracket (xa, xb, xc) (fractions of the step; < 0: the previous one).
 
     Parabolic steps (smooth extremes) alternate with golden sections (kinks,
     once the bracket holds its best point inside) down to REFINE_WIDTH; a
     parabolic step whose value the parabola predicted within qtol, inside a
-    bracket narrower than PARABOLA_BRACKET, ends it.  Each trial evaluates
-    the forces at the interpolated state and is recorded.
+    bracket narrower than PARABOLA_BRACKET, ends it, and so does a bracket
+    whose secant bound (:func:`_secant_bound`, from the nearest points
+    outside it, ``xl`` and ``xr``: nan where there is none) lies within
+    BOUND_FRACTION of qtol (or of BOUND_ROUNDOFF relative, if smaller) of
+    its best point.  Each trial evaluates the forces
+    at the interpolated state and is recorded.
     """
     for it in range(REFINE_STEPS):
         bracketed = fb >= fa and fb >= fc and xa < xb < xc
+        if bracketed and _secant_bound(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr) - fb <= \
+                BOUND_FRACTION * min(qtol[k], BOUND_ROUNDOFF * max(abs(fb), 1.0)):
+            break
         parabolic = False
         xv = math.nan
         if it % 2 == 0:  # parabolic steps (smooth extremes) alternate with golden sections (kinks)
@@ -242,17 +297,17 @@ def _refine(k, s, xa, xb, xc, fa, fb, fc, t, h, y, K, y_prev, K_prev, h_prev, Pd
         # (and only once the bracket is narrow: a parabola over a wide bracket may hide a kink in it)
         converged = parabolic and bracketed and fv >= fb and xc - xa <= PARABOLA_BRACKET and \
             abs(fv - _parabola(xa, fa, xb, fb, xc, fc, xv)) <= qtol[k]
-        # keep the best point and its two neighbours
+        # keep the best point and its two neighbours, and the nearest point beyond each (for the secant bound)
         if xv < xb:
             if fv >= fb:
-                xc, fc, xb, fb = xb, fb, xv, fv
+                xr, fr, xc, fc, xb, fb = xc, fc, xb, fb, xv, fv
             else:
-                xa, fa = xv, fv
+                xl, fl, xa, fa = xa, fa, xv, fv
         else:
             if fv >= fb:
-                xa, fa, xb, fb = xb, fb, xv, fv
+                xl, fl, xa, fa, xb, fb = xa, fa, xb, fb, xv, fv
             else:
-                xc, fc = xv, fv
+                xr, fr, xc, fc = xc, fc, xv, fv
         if converged:
             break
     return n_trace, n_memo
@@ -266,7 +321,9 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
     ``V`` (V_ROWS, nq) holds on entry V[0] = the quantities at t (previous
     step end), V[5], V[6] = how much the previous step raised each running
     extreme, V[7] = the quantities at t - h_prev, V[8] = the previous step's
-    |q''| estimate; on exit the same for this step. A step that
+    |q''| estimate, V[9] = the quantities at 1 - PEAK_THETA[1] of the previous
+    step if it was searched (else nan: its point across the boundary is then
+    evaluated, not taken again); on exit the same for this step. A step that
     :func:`_can_skip` clears gets no interior points: only its end is
     recorded. ``qcap`` (nq,) caps the extremes a step must stay below to be
     skipped (the exceedance criterion for the judged stations, else inf).
@@ -280,6 +337,7 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
             V[0, k] = Q_end[k]
             V[5, k] = 0.0
             V[6, k] = 0.0
+            V[9, k] = math.nan
         return n_trace
     prev = pk_val.copy()  # the running extremes before this step
     n_memo = 0  # the points of this step evaluated so far (see _point)
@@ -307,23 +365,32 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
                 i = min(max(best, 1), 3)
                 xa, xb, xc = PEAK_THETA[i - 1], PEAK_THETA[i], PEAK_THETA[i + 1]
                 fa, fb, fc = s * V[i - 1, k], s * V[i, k], s * V[i + 1, k]
+                xl, fl, xr, fr = _outer(i, s, V, k, h, h_prev)
                 if not (fb >= fa and fb >= fc):
                     # monotone over the bracket: the extreme is at an end, a point already recorded, unless it
                     # lies inside the end interval (a parabola's vertex there, or a kink: the search goes on
                     # with golden sections once a trial beats both ends)
                     if best == 4:
                         xa, xb, xc, fa, fb, fc = PEAK_THETA[2], PEAK_THETA[3], 1.0, s * V[2, k], s * V[3, k], s * V[4, k]
+                        xl, fl, xr, fr = PEAK_THETA[1], s * V[1, k], math.nan, math.nan
                     elif best == 0 and at_start and h_prev > 0.0:
                         # the extreme is near the step boundary: bracket it across, with the previous step's end
-                        n_trace, n_memo = _point(-PEAK_THETA[1], t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val,
-                                                 pk_t, pk_aux, judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q,
-                                                 R, memo_u, memo_Q, memo_R, n_memo)
-                        xa, xb, xc, fa, fb, fc = -PEAK_THETA[1], 0.0, PEAK_THETA[1], s * Q[k], s * V[0, k], s * V[1, k]
+                        # (its point at 1 - PEAK_THETA[1], kept in V[9] if that step was searched)
+                        if math.isfinite(V[9, k]):
+                            fa = s * V[9, k]
+                        else:
+                            n_trace, n_memo = _point(-PEAK_THETA[1], t, h, y, K, y_prev, K_prev, h_prev, Pd, P,
+                                                     pk_val, pk_t, pk_aux, judge, trace, n_trace, counts, yq, acc,
+                                                     wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
+                            fa = s * Q[k]
+                        xa, xb, xc, fb, fc = -PEAK_THETA[1], 0.0, PEAK_THETA[1], s * V[0, k], s * V[1, k]
+                        xl, fl, xr, fr = math.nan, math.nan, PEAK_THETA[2], s * V[2, k]
                     elif best == 0:
                         xa, xb, xc, fa, fb, fc = 0.0, PEAK_THETA[1], PEAK_THETA[2], s * V[0, k], s * V[1, k], s * V[2, k]
-                n_trace, n_memo = _refine(k, s, xa, xb, xc, fa, fb, fc, t, h, y, K, y_prev, K_prev, h_prev, Pd, P,
-                                          qtol, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts, yq, acc, wbuf,
-                                          sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
+                        xl, fl, xr, fr = math.nan, math.nan, PEAK_THETA[3], s * V[3, k]
+                n_trace, n_memo = _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_prev,
+                                          h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts,
+                                          yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
             # a kink between the points (a contact starting or ending, a strut on a stop, a profile vertex):
             # a local extreme of the points whose arms, extended, meet beyond the running extreme
             for p in range(1, 4):
@@ -334,8 +401,9 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
                     continue
                 if _kink_bound(p, s, V, k, h, h_prev) <= pk_val[sgn, k] + qtol[k]:
                     continue
-                n_trace, n_memo = _refine(k, s, PEAK_THETA[p - 1], PEAK_THETA[p], PEAK_THETA[p + 1], s * V[p - 1, k],
-                                          fp, s * V[p + 1, k], t, h, y, K, y_prev, K_prev, h_prev, Pd, P, qtol, pk_val,
+                xl, fl, xr, fr = _outer(p, s, V, k, h, h_prev)
+                n_trace, n_memo = _refine(k, s, xl, fl, PEAK_THETA[p - 1], PEAK_THETA[p], PEAK_THETA[p + 1], xr,
+                                          s * V[p - 1, k], fp, s * V[p + 1, k], fr, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, qtol, pk_val,
                                           pk_t, pk_aux, judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R,
                                           memo_u, memo_Q, memo_R, n_memo)
     for k in range(nq):
@@ -343,4 +411,5 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
         V[0, k] = Q_end[k]
         V[5, k] = pk_val[0, k] - prev[0, k]
         V[6, k] = pk_val[1, k] - prev[1, k]
+        V[9, k] = V[3, k]
     return n_trace
