@@ -48,6 +48,12 @@ BOUND_ROUNDOFF = 1e-9
 #: less the refinement tolerance qtol, is not searched inside: no new extreme can lie in it. 8 also covers
 #: a kink anywhere in the step.
 PEAK_SKIP_SAFETY = 8.0
+#: A parabolic step that misses its prediction by more than this fraction of the bracket's spread (best less
+#: lower end) marks the extreme as a kink or a jump: bisections of the side with the higher bound follow.
+KINK_MISS = 0.1
+#: A refinement's trial moves to a point of the step already evaluated if one lies within this fraction of its
+#: bracket (see _near_known).
+SNAP_FRACTION = 0.02
 #: Points of one step whose quantities are kept for reuse (see _point); beyond, points are evaluated as usual.
 MEMO_POINTS = 256
 
@@ -214,6 +220,28 @@ def _kink_bound(p, s, V, k, h, h_prev):
 
 
 @njit(cache=True)
+def _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr):
+    """The most f can reach inside [xa, xb] and inside [xb, xc] (see _secant_bound; inf, inf if it cannot be told)."""
+    if not (math.isfinite(xl) and math.isfinite(xr) and xl < xa < xb < xc < xr):
+        return math.inf, math.inf
+    if xl < 0.0 < xr:
+        return math.inf, math.inf
+    m_l, m_ab, m_bc, m_r = (fa - fl) / (xa - xl), (fb - fa) / (xb - xa), (fc - fb) / (xc - xb), (fr - fc) / (xr - xc)
+    # a straight arm is concave too: its secant slopes agree to the round-off of the values over the spacing
+    eps = 8.0 * 2.2e-16 * max(abs(fl), abs(fa), abs(fb), abs(fc), abs(fr)) / min(xa - xl, xb - xa, xc - xb, xr - xc)
+    # each side: its points and the outer arm carried inward, to xb
+    left, right = max(fa, fb, fa + m_l * (xb - xa)), max(fb, fc, fc - m_r * (xc - xb))
+    lo, hi = -math.inf, -math.inf
+    if m_bc >= m_r - eps:  # the break in [xa, xb]: xb, xc, xr on one concave piece, whose arm reaches back to xa
+        lo, hi = max(lo, left, fb - m_bc * (xb - xa)), max(hi, right)
+    if m_l >= m_ab - eps:  # the break in [xb, xc]: xl, xa, xb on one concave piece, whose arm reaches on to xc
+        lo, hi = max(lo, left), max(hi, right, fb + m_ab * (xc - xb))
+    if lo == -math.inf:
+        return math.inf, math.inf
+    return lo, hi
+
+
+@njit(cache=True)
 def _secant_bound(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr):
     """The most f can reach inside [xa, xc] if it is concave on each side of one break (inf if that cannot be told).
 
@@ -229,19 +257,25 @@ def _secant_bound(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr):
     be known (finite) and the five ordered; a bracket across the step
     boundary (where the fraction of the step changes scale) is not bounded.
     """
-    if not (math.isfinite(xl) and math.isfinite(xr) and xl < xa < xb < xc < xr):
-        return math.inf
-    if xl < 0.0 < xr:
-        return math.inf
-    m_l, m_ab, m_bc, m_r = (fa - fl) / (xa - xl), (fb - fa) / (xb - xa), (fc - fb) / (xc - xb), (fr - fc) / (xr - xc)
-    # common to both cases: the ends' arms carried inward, and the points
-    common = max(fa, fb, fc, fa + m_l * (xb - xa), fc - m_r * (xc - xb))
-    bound = -math.inf
-    if m_bc >= m_r:  # the break in [xa, xb]: xb, xc, xr on one concave piece
-        bound = max(bound, common, fb - m_bc * (xb - xa))
-    if m_l >= m_ab:  # the break in [xb, xc]: xl, xa, xb on one concave piece
-        bound = max(bound, common, fb + m_ab * (xc - xb))
-    return bound if bound > -math.inf else math.inf
+    lo, hi = _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr)
+    return max(lo, hi)
+
+
+@njit(cache=True)
+def _near_known(xv, xa, xb, xc, memo_u, n_memo):
+    """A point of the step already evaluated within SNAP_FRACTION of the bracket (xa, xc) of the trial xv, else xv.
+
+    Quantities that peak together (the stations of a stiff airframe, a
+    strut's load and its wheels') refine nearly the same brackets; a trial
+    moved by a sliver of its bracket to a known point shrinks the bracket
+    about as much, and costs no evaluation.
+    """
+    best, gap = xv, SNAP_FRACTION * (xc - xa)
+    for i in range(n_memo):
+        u = memo_u[i]
+        if abs(u - xv) <= gap and xa < u < xc and abs(u - xb) >= 1e-6:
+            best, gap = u, abs(u - xv)
+    return best
 
 
 @njit(cache=True)
@@ -267,17 +301,23 @@ def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_
     whose secant bound (:func:`_secant_bound`, from the nearest points
     outside it, ``xl`` and ``xr``: nan where there is none) lies within
     BOUND_FRACTION of qtol (or of BOUND_ROUNDOFF relative, if smaller) of
-    its best point.  Each trial evaluates the forces
-    at the interpolated state and is recorded.
+    its best point.  Once a parabolic step misses its prediction by more
+    than KINK_MISS of the bracket's spread (a kink or a jump, not a smooth
+    extreme), the golden sections become bisections of the side whose
+    bound is the higher, where the bound is known.  Each trial evaluates the
+    forces at the interpolated state and is recorded.
     """
+    kinked = False  # a parabolic step missed its prediction by a good part of the bracket's spread: no more of them
     for it in range(REFINE_STEPS):
         bracketed = fb >= fa and fb >= fc and xa < xb < xc
-        if bracketed and _secant_bound(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr) - fb <= \
-                BOUND_FRACTION * min(qtol[k], BOUND_ROUNDOFF * max(abs(fb), 1.0)):
-            break
+        lo, hi = math.inf, math.inf
+        if bracketed:
+            lo, hi = _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr)
+            if max(lo, hi) - fb <= BOUND_FRACTION * min(qtol[k], BOUND_ROUNDOFF * max(abs(fb), 1.0)):
+                break
         parabolic = False
         xv = math.nan
-        if it % 2 == 0:  # parabolic steps (smooth extremes) alternate with golden sections (kinks)
+        if it % 2 == 0 and not kinked:  # parabolic steps (smooth extremes) alternate with golden sections (kinks)
             xv = _vertex(xa, fa, xb, fb, xc, fc)
             if not (xv > xa and xv < xc) or abs(xv - xb) < 1e-6:
                 xv = math.nan
@@ -285,18 +325,24 @@ def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_
         if not parabolic:
             if not bracketed or xc - xa < REFINE_WIDTH:
                 break
-            if xc - xb > xb - xa:
+            if kinked and math.isfinite(max(lo, hi)):
+                # a kink or a jump: halve the side whose bound is the higher (the bound shrinks with it)
+                xv = 0.5 * (xb + xc) if hi >= lo else 0.5 * (xa + xb)
+            elif xc - xb > xb - xa:
                 xv = xb + 0.381966 * (xc - xb)
             else:
                 xv = xb - 0.381966 * (xb - xa)
+        xv = _near_known(xv, xa, xb, xc, memo_u, n_memo)
         n_trace, n_memo = _point(xv, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val, pk_t, pk_aux, judge, trace,
                                  n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
         fv = s * Q[k]
         # a parabolic step has found a smooth extreme when the parabola predicted its value (within qtol):
         # a kink inside the bracket (a V, or a stick-slip switch) breaks the prediction, golden sections go on
         # (and only once the bracket is narrow: a parabola over a wide bracket may hide a kink in it)
-        converged = parabolic and bracketed and fv >= fb and xc - xa <= PARABOLA_BRACKET and \
-            abs(fv - _parabola(xa, fa, xb, fb, xc, fc, xv)) <= qtol[k]
+        miss = abs(fv - _parabola(xa, fa, xb, fb, xc, fc, xv)) if parabolic else 0.0
+        converged = parabolic and bracketed and fv >= fb and xc - xa <= PARABOLA_BRACKET and miss <= qtol[k]
+        if parabolic and bracketed and miss > KINK_MISS * (fb - min(fa, fc)):
+            kinked = True
         # keep the best point and its two neighbours, and the nearest point beyond each (for the secant bound)
         if xv < xb:
             if fv >= fb:
