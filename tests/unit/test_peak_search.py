@@ -128,7 +128,7 @@ def _sup_piecewise(lo, hi, break_at, left, right):
 def test_the_secant_bound_holds_every_piecewise_concave_function():
     """Random concave pieces (parabolas) meeting at one break (a kink or a jump) in the bracket: the bound
     is never below the supremum on [xa, xc]; with straight arms it is the V's tip itself."""
-    from taxi_sim.kernels.steppeaks import _secant_bound
+    from taxi_sim.kernels.peakbounds import _secant_bound
 
     rng = np.random.default_rng(23)
     bounded = 0

@@ -6,8 +6,12 @@ interior points of the step's dense output (Shampine's interpolant,
 :func:`dense`), then, where a new extreme lies inside the step, its
 refinement by parabolic interpolation and golden sections (forces evaluated
 at the interpolated state), so the peaks do not depend on the output rate.
-A step that cannot hold a new extreme is left unsearched (:func:`_can_skip`);
-a point one step has already evaluated is taken from its memory (:func:`_point`).
+A step that cannot hold a new extreme is left unsearched (:func:`_can_skip`),
+and a searched step's first quarter point is left out where the first half
+cannot hold one (:func:`_first_half_free`) and no bracket needs it; a point
+one step has already evaluated is taken from its memory (:func:`_point`), and
+a refinement ends once the bound of :mod:`.peakbounds` holds its extreme to
+round-off.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import numpy as np
 from . import njit
 
 from .airframe import forces, quantities
+from .peakbounds import _line_at, _parabola, _side_bounds, _vertex
 
 
 # Entries of the counts array (int64): steps, evaluations, rejected steps, tire calls of the
@@ -39,7 +44,7 @@ REFINE_WIDTH = 1e-6
 PARABOLA_BRACKET = 0.1
 #: A refinement also ends once the secants about its bracket bound the extreme (if concave on each side of one
 #: break) within this fraction of qtol, or of BOUND_ROUNDOFF relative (if smaller), above the best point
-#: (see _secant_bound): what it then reports lies within round-off of anything the solution reaches there.
+#: (see peakbounds._secant_bound): what it then reports lies within round-off of anything the solution reaches there.
 BOUND_FRACTION = 0.5
 #: ... relative to the best value (at least 1 in the quantity's unit).
 BOUND_ROUNDOFF = 1e-9
@@ -145,15 +150,6 @@ def _dense_at(u, t, h, y, K, y_prev, K_prev, h_prev, Pd, out):
 
 
 @njit(cache=True)
-def _vertex(x0, f0, x1, f1, x2, f2):
-    """Abscissa of the extreme of the parabola through three points (nan if degenerate)."""
-    d = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0)
-    if d == 0.0:
-        return math.nan
-    return x1 - 0.5 * ((x1 - x0) ** 2 * (f1 - f2) - (x1 - x2) ** 2 * (f1 - f0)) / d
-
-
-@njit(cache=True)
 def _can_skip(h, V, Q_end, pk_val, qtol, qcap, h_prev):
     """True if no quantity can beat its running extreme by more than qtol, or reach its cap, inside the step.
 
@@ -177,15 +173,31 @@ def _can_skip(h, V, Q_end, pk_val, qtol, qcap, h_prev):
 
 
 @njit(cache=True)
-def _parabola(x0, f0, x1, f1, x2, f2, x):
-    """The parabola through three points, at x (Lagrange form)."""
-    return (f0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) + f1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2))
-            + f2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1)))
+def _first_half_free(h, V, pk_val, qtol, qcap, h_prev):
+    """True if no quantity can beat its running extreme by more than qtol, or reach its cap, in the step's first half.
 
-
-@njit(cache=True)
-def _line_at(x0, f0, x1, f1, x):
-    return f0 + (f1 - f0) * (x - x0) / (x1 - x0)
+    Called with V[0], V[2], V[3], V[4] of this step and V[9] (the previous
+    step's 3/4 point) known, and every point of the step so far recorded:
+    the _can_skip bound over the half (length L = h / 2), q'' from the
+    second differences over the quarter of the previous step before it and
+    over the two halves, against the running extremes now.  Only where that
+    quarter (h_prev / 4) is no longer than L, so that the factor
+    PEAK_SKIP_SAFETY still covers a kink anywhere in the half.
+    """
+    L, S = 0.5 * h, 0.25 * h_prev
+    if not (h_prev > 0.0 and S <= L):
+        return False
+    for k in range(V.shape[1]):
+        if not math.isfinite(V[9, k]):
+            return False
+        c_in = abs((V[4, k] - V[2, k]) / L - (V[2, k] - V[0, k]) / L) / L
+        c_before = abs((V[2, k] - V[0, k]) / L - (V[0, k] - V[9, k]) / S) / (0.5 * (L + S))
+        margin = PEAK_SKIP_SAFETY * max(c_in, c_before) * L * L / 8.0
+        hi, lo = max(V[0, k], V[2, k]) + margin, -min(V[0, k], V[2, k]) + margin
+        if (hi > pk_val[0, k] + qtol[k] or lo > pk_val[1, k] + qtol[k] or hi >= qcap[k] or lo >= qcap[k]
+                or not math.isfinite(margin)):
+            return False
+    return True
 
 
 @njit(cache=True)
@@ -220,48 +232,6 @@ def _kink_bound(p, s, V, k, h, h_prev):
 
 
 @njit(cache=True)
-def _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr):
-    """The most f can reach inside [xa, xb] and inside [xb, xc] (see _secant_bound; inf, inf if it cannot be told)."""
-    if not (math.isfinite(xl) and math.isfinite(xr) and xl < xa < xb < xc < xr):
-        return math.inf, math.inf
-    if xl < 0.0 < xr:
-        return math.inf, math.inf
-    m_l, m_ab, m_bc, m_r = (fa - fl) / (xa - xl), (fb - fa) / (xb - xa), (fc - fb) / (xc - xb), (fr - fc) / (xr - xc)
-    # a straight arm is concave too: its secant slopes agree to the round-off of the values over the spacing
-    eps = 8.0 * 2.2e-16 * max(abs(fl), abs(fa), abs(fb), abs(fc), abs(fr)) / min(xa - xl, xb - xa, xc - xb, xr - xc)
-    # each side: its points and the outer arm carried inward, to xb
-    left, right = max(fa, fb, fa + m_l * (xb - xa)), max(fb, fc, fc - m_r * (xc - xb))
-    lo, hi = -math.inf, -math.inf
-    if m_bc >= m_r - eps:  # the break in [xa, xb]: xb, xc, xr on one concave piece, whose arm reaches back to xa
-        lo, hi = max(lo, left, fb - m_bc * (xb - xa)), max(hi, right)
-    if m_l >= m_ab - eps:  # the break in [xb, xc]: xl, xa, xb on one concave piece, whose arm reaches on to xc
-        lo, hi = max(lo, left), max(hi, right, fb + m_ab * (xc - xb))
-    if lo == -math.inf:
-        return math.inf, math.inf
-    return lo, hi
-
-
-@njit(cache=True)
-def _secant_bound(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr):
-    """The most f can reach inside [xa, xc] if it is concave on each side of one break (inf if that cannot be told).
-
-    The break (a kink, or a jump such as a stick-slip switch) lies in
-    [xa, xb] or in [xb, xc], or there is none (a smooth extreme, concave
-    close enough to it).  A concave piece lies below each of its secants
-    beyond the secant's chord, so with the break in [xb, xc] f stays below
-    the secant through xl, xa carried to xb, the one through xa, xb carried
-    to xc and the one through xc, xr carried back to xb (likewise, mirrored,
-    with the break in [xa, xb]).  A case whose points are not concave on
-    each side (secant slopes not decreasing, e.g. a jump between xb and xc
-    rules out the break in [xa, xb]) is ruled out.  Both outer points must
-    be known (finite) and the five ordered; a bracket across the step
-    boundary (where the fraction of the step changes scale) is not bounded.
-    """
-    lo, hi = _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr)
-    return max(lo, hi)
-
-
-@njit(cache=True)
 def _near_known(xv, xa, xb, xc, memo_u, n_memo):
     """A point of the step already evaluated within SNAP_FRACTION of the bracket (xa, xc) of the trial xv, else xv.
 
@@ -282,11 +252,29 @@ def _near_known(xv, xa, xb, xc, memo_u, n_memo):
 def _outer(i, s, V, k, h, h_prev):
     """The points beyond the bracket of point i of the step's five (x, s q each; nan where there is none)."""
     xl = fl = xr = fr = math.nan
-    if i >= 2:
-        xl, fl = PEAK_THETA[i - 2], s * V[i - 2, k]
+    if i == 2:  # (the first quarter point, i - 2 = 1, is left out where the first half is free: never used)
+        xl, fl = PEAK_THETA[0], s * V[0, k]
     if i + 2 <= 4:
         xr, fr = PEAK_THETA[i + 2], s * V[i + 2, k]
     return xl, fl, xr, fr
+
+
+@njit(cache=True)
+def _kink_bound_late(s, V, k):
+    """The most s q can reach in [1/2, 3/4] of the step if it has a kink there, the first quarter point unknown.
+
+    With the first half free of new extremes (_first_half_free), a kink
+    about the midpoint matters only on its right: the arms are the secant
+    over the first half, carried on, and the secant over the last quarter,
+    carried back; the peak is at their crossing (or the midpoint itself).
+    """
+    f0, f2, f3, f4 = s * V[0, k], s * V[2, k], s * V[3, k], s * V[4, k]
+    m1, m2 = (f2 - f0) / 0.5, (f4 - f3) / 0.25
+    if m1 > m2:
+        xc = (f3 - f2 + m1 * 0.5 - m2 * 0.75) / (m1 - m2)
+        if 0.5 <= xc <= 0.75:
+            return max(f2, f2 + m1 * (xc - 0.5))
+    return f2
 
 
 @njit(cache=True)
@@ -298,7 +286,7 @@ def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_
     once the bracket holds its best point inside) down to REFINE_WIDTH; a
     parabolic step whose value the parabola predicted within qtol, inside a
     bracket narrower than PARABOLA_BRACKET, ends it, and so does a bracket
-    whose secant bound (:func:`_secant_bound`, from the nearest points
+    whose secant bound (:func:`.peakbounds._secant_bound`, from the nearest points
     outside it, ``xl`` and ``xr``: nan where there is none) lies within
     BOUND_FRACTION of qtol (or of BOUND_ROUNDOFF relative, if smaller) of
     its best point.  Once a parabolic step misses its prediction by more
@@ -360,6 +348,17 @@ def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_
 
 
 @njit(cache=True)
+def _quarter(t, h, y, K, y_prev, K_prev, h_prev, Pd, P, V, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts, yq,
+             acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo):
+    """Evaluate (and record) the step's point at PEAK_THETA[1] into V[1]; (n_trace, n_memo)."""
+    n_trace, n_memo = _point(PEAK_THETA[1], t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val, pk_t, pk_aux, judge,
+                             trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
+    for k in range(V.shape[1]):
+        V[1, k] = Q[k]
+    return n_trace, n_memo
+
+
+@njit(cache=True)
 def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, qcap, judge, trace, n_trace, counts,
                yq, acc, wbuf, sbuf, Q, R, y_prev, K_prev, h_prev, memo_u, memo_Q, memo_R):
     """Peaks inside the step (t, t + h]: interior points, then refinement of new extremes.
@@ -387,7 +386,7 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
         return n_trace
     prev = pk_val.copy()  # the running extremes before this step
     n_memo = 0  # the points of this step evaluated so far (see _point)
-    for p in range(1, 4):
+    for p in range(2, 4):
         n_trace, n_memo = _point(PEAK_THETA[p], t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val, pk_t, pk_aux, judge,
                                  trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
         for k in range(nq):
@@ -395,12 +394,17 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
     for k in range(nq):
         V[4, k] = Q_end[k]
     n_trace = record(t + h, Q_end, R_end, pk_val, pk_t, pk_aux, judge, trace, n_trace)
+    # the first quarter point only where the first half may hold a new extreme, or a bracket needs it
+    have1 = not _first_half_free(h, V, pk_val, qtol, qcap, h_prev)
+    if have1:
+        n_trace, n_memo = _quarter(t, h, y, K, y_prev, K_prev, h_prev, Pd, P, V, pk_val, pk_t, pk_aux, judge, trace,
+                                   n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
     # refine: for each quantity and sign whose best point beats the running extreme by more than qtol
     for k in range(nq):
         for sgn in range(2):
             s = 1.0 if sgn == 0 else -1.0
             best = 0
-            for p in range(1, 5):
+            for p in range(1 if have1 else 2, 5):
                 if s * V[p, k] > s * V[best, k]:
                     best = p
             # the previous step raised this extreme (V[5 + sgn]): it may lie just across the step boundary
@@ -408,6 +412,13 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
             refined = False
             if s * V[best, k] > prev[sgn, k] + qtol[k] or at_start:
                 refined = True
+                if not have1 and best < 3:
+                    n_trace, n_memo = _quarter(t, h, y, K, y_prev, K_prev, h_prev, Pd, P, V, pk_val, pk_t, pk_aux,
+                                               judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u,
+                                               memo_Q, memo_R, n_memo)
+                    have1 = True
+                    if s * V[1, k] > s * V[best, k]:
+                        best = 1
                 i = min(max(best, 1), 3)
                 xa, xb, xc = PEAK_THETA[i - 1], PEAK_THETA[i], PEAK_THETA[i + 1]
                 fa, fb, fc = s * V[i - 1, k], s * V[i, k], s * V[i + 1, k]
@@ -418,7 +429,7 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
                     # with golden sections once a trial beats both ends)
                     if best == 4:
                         xa, xb, xc, fa, fb, fc = PEAK_THETA[2], PEAK_THETA[3], 1.0, s * V[2, k], s * V[3, k], s * V[4, k]
-                        xl, fl, xr, fr = PEAK_THETA[1], s * V[1, k], math.nan, math.nan
+                        xl, fl, xr, fr = math.nan, math.nan, math.nan, math.nan
                     elif best == 0 and at_start and h_prev > 0.0:
                         # the extreme is near the step boundary: bracket it across, with the previous step's end
                         # (its point at 1 - PEAK_THETA[1], kept in V[9] if that step was searched)
@@ -442,7 +453,15 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
             for p in range(1, 4):
                 if p == best and refined:
                     continue
+                if p == 1 and not have1:  # the first half holds no new extreme (_first_half_free)
+                    continue
                 fp = s * V[p, k]
+                if p == 2 and not have1 and fp >= s * V[3, k] and \
+                        _kink_bound_late(s, V, k) > pk_val[sgn, k] + qtol[k]:
+                    n_trace, n_memo = _quarter(t, h, y, K, y_prev, K_prev, h_prev, Pd, P, V, pk_val, pk_t, pk_aux,
+                                               judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u,
+                                               memo_Q, memo_R, n_memo)
+                    have1 = True
                 if not (fp >= s * V[p - 1, k] and fp >= s * V[p + 1, k]):
                     continue
                 if _kink_bound(p, s, V, k, h, h_prev) <= pk_val[sgn, k] + qtol[k]:
