@@ -456,8 +456,11 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
                 if p == 1 and not have1:  # the first half holds no new extreme (_first_half_free)
                     continue
                 fp = s * V[p, k]
-                if p == 2 and not have1 and fp >= s * V[3, k] and \
-                        _kink_bound_late(s, V, k) > pk_val[sgn, k] + qtol[k]:
+                if p == 2 and not have1:
+                    # a kink about the middle matters only right of it (the first half is free): its left
+                    # neighbour, the first quarter point, is evaluated only where such a kink may beat the extreme
+                    if not (fp >= s * V[3, k] and _kink_bound_late(s, V, k) > pk_val[sgn, k] + qtol[k]):
+                        continue
                     n_trace, n_memo = _quarter(t, h, y, K, y_prev, K_prev, h_prev, Pd, P, V, pk_val, pk_t, pk_aux,
                                                judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u,
                                                memo_Q, memo_R, n_memo)
