@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from taxi_sim import load_scenario, simulate
+from taxi_sim.dynamics.stepper import CompiledStepper
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 REFERENCE = json.loads((DATA / "benchmark-reference-0.1.json").read_text())
@@ -87,7 +88,10 @@ def test_rounding_cases_stay_within_the_solvers_accuracy(case):
 
 
 @pytest.mark.parametrize("case", sorted(set(REFERENCE) - ROUNDING))
-def test_benchmark_numbers_of_0_1_are_unchanged(case):
+def test_benchmark_numbers_of_0_1_are_unchanged(case, monkeypatch):
+    # 0.1 left the stick window's switches to the error control: its steps need the same
+    # (tests/integration/test_window_events.py holds the located switches to the solver's accuracy)
+    monkeypatch.setattr(CompiledStepper, "WINDOW_EVENTS", False)
     profile, tire_model = case.split("/")
     ref = REFERENCE[case]
     r = simulate(load_scenario(DATA / "benchmark-0.1" / PROFILES[profile]), tire_model=tire_model)

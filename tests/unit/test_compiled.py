@@ -91,7 +91,7 @@ def test_compiled_stepper_takes_scipys_steps():
             t, y, f, h, sc.duration, sc.rtol, sc.atol, 0.004, P, 1.0, 1.0, 0.0, Y, T, 1, 1, counts, wb, sb,
             np.empty((7, 2 * model.n)), dopri.DP_A, dopri.DP_B, dopri.DP_C, dopri.DP_E, dopri.DP_P, V, pv, pt, pa,
             np.full(nq, 1e300), np.full(nq, np.inf), np.zeros(0, dtype=np.int64), np.empty((100, 1)), np.zeros(2 * model.n),
-            np.zeros((7, 2 * model.n)), np.zeros(1))
+            np.zeros((7, 2 * model.n)), np.zeros(1), np.zeros((2, model.n_struts), dtype=np.int64))
         got_t.append(t)
     np.testing.assert_allclose(got_t, ref_t, rtol=1e-9)
     np.testing.assert_allclose(y, solver.y, rtol=1e-7, atol=1e-9)

@@ -29,6 +29,9 @@ class CompiledStepper:
     TRACE_ROWS = 8192
     #: Leave steps that cannot hold a new extreme unsearched (kernels.dopri.PEAK_SKIP_SAFETY); False searches all.
     SKIP_STEPS = True
+    #: End steps where a strut's stroke rate enters the stick window (kernels.window); False leaves the
+    #: friction's switches to the error control, as 0.1 did (the bench-mark reference tests reproduce its steps).
+    WINDOW_EVENTS = True
 
     def __init__(self, model, tr, y0, scenario, max_step, rate, n_samples, duration, criterion_g=None):
         from . import compiled
@@ -40,6 +43,11 @@ class CompiledStepper:
         self.model, self.scenario, self.max_step = model, scenario, max_step
         self.rate, self.n_samples, self.duration = float(rate), float(n_samples), float(duration)
         self.P = compiled.pack(model, duration)
+        # the stepper's own copy holds each strut's side of the stick window for a step (kernels.window)
+        self.Pw = self.P._replace(gear=self.P.gear._replace(window=np.zeros(model.n_struts, dtype=np.int64))) \
+            if self.WINDOW_EVENTS else self.P
+        self.wst = np.zeros((2, model.n_struts), dtype=np.int64)
+        self.wst[1] = -1
         self.y = y0.copy()
         self.f = np.empty_like(y0)
         self.wbuf = np.empty((compiled.N_WHEEL_ROWS, model.n_wheels))
@@ -93,10 +101,10 @@ class CompiledStepper:
             state = self._state(t, h, k)  # kept with the batch: replay_to starts from it
             w0 = time.perf_counter()
             t, h, k, written, n_trace, status = d.dopri5(
-                t, self.y, self.f, h, self.duration, sc.rtol, sc.atol, self.max_step, self.P, self.rate, k,
+                t, self.y, self.f, h, self.duration, sc.rtol, sc.atol, self.max_step, self.Pw, self.rate, k,
                 self.n_samples, Y, T, self.CHUNK_SAMPLES, steps, self.counts, self.wbuf, self.sbuf, self.K,
                 d.DP_A, d.DP_B, d.DP_C, d.DP_E, d.DP_P, self.V, self.pk_val, self.pk_t, self.pk_aux, self.qtol,
-                self.qcap, self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev)
+                self.qcap, self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev, self.wst)
             took = time.perf_counter() - w0
             # aim at chunks of a tenth of the progress interval
             steps = int(min(max(steps * (0.1 * PROGRESS_INTERVAL) / max(took, 1e-6), 1), self.CHUNK_STEPS * 50))
@@ -115,7 +123,7 @@ class CompiledStepper:
                 raise SimulationError("the state became non-finite (diverging)", time=t,
                                       component=_bad_component(m, np.where(np.isfinite(self.y), self.y, np.nan)))
 
-    _STATE = ("y", "f", "counts", "V", "pk_val", "pk_t", "pk_aux", "y_prev", "K_prev", "h_prev")
+    _STATE = ("y", "f", "counts", "V", "pk_val", "pk_t", "pk_aux", "y_prev", "K_prev", "h_prev", "wst")
 
     def _state(self, t, h, k) -> dict:
         """A copy of everything a chunk of steps changes (a few kB), taken before the chunk."""
@@ -143,10 +151,10 @@ class CompiledStepper:
         traces, status = [], d.MORE
         while status == d.MORE and t < t_end:
             t, h, k, _, n_trace, status = d.dopri5(
-                t, self.y, self.f, h, t_end, sc.rtol, sc.atol, self.max_step, self.P, self.rate, k,
+                t, self.y, self.f, h, t_end, sc.rtol, sc.atol, self.max_step, self.Pw, self.rate, k,
                 self.n_samples, Y, T, self.CHUNK_SAMPLES, self.CHUNK_STEPS * 50, self.counts, self.wbuf, self.sbuf,
                 self.K, d.DP_A, d.DP_B, d.DP_C, d.DP_E, d.DP_P, self.V, self.pk_val, self.pk_t, self.pk_aux,
-                self.qtol, self.qcap, self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev)
+                self.qtol, self.qcap, self.judge, self.trace, self.y_prev, self.K_prev, self.h_prev, self.wst)
             traces.append(self.trace[:n_trace].copy())
         self.t = min(t, t_end)
         return np.vstack(traces) if traces else self.trace[:0].copy()

@@ -25,7 +25,7 @@ from pathlib import Path
 #: would cost more than the evaluations).  Set only through :func:`use_python`.
 PYTHON = False
 
-_KERNELS = ("airframe", "dopri", "steppeaks", "strut", "tire")
+_KERNELS = ("airframe", "dopri", "steppeaks", "strut", "tire", "window")
 
 
 def use_python() -> bool:

@@ -67,6 +67,7 @@ class Gear(NamedTuple):
     damping: bool
     stiction: bool = True         # Karnopp stick-slip seal friction (S5); False: the smoothed law (trim)
     stick_D: np.ndarray = np.zeros((0, 0))  # (n_struts, n_struts) stick_matrix of the airframe (empty: computed)
+    window: np.ndarray = np.zeros(0, dtype=np.int64)  # (n_struts,) strut_law.WINDOW_* held by the stepper (empty: state)
 
 
 class Tires(NamedTuple):
@@ -262,7 +263,8 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
         sd = y[n + na + i] - za_v
         parts = strut_out[R_FORCE:R_FORCE + strut_law.N_OUT, i]  # the strut law's parts, in place
         if G.stiction:
-            strut_law.strut_force_sliding(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, parts)
+            wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
+            strut_law.strut_force_sliding(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, parts, wm)
         else:
             strut_law.strut_force(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, parts)
         strut_out[R_STROKE, i] = s
@@ -331,7 +333,8 @@ def stick(A, G, y, acc, strut_out):
     m = 0
     for i in range(ns):
         sd = strut_out[R_STROKE_RATE, i]
-        if abs(sd) <= strut_law.STICK_VELOCITY:
+        wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
+        if wm == strut_law.WINDOW_IN or (wm == strut_law.WINDOW_STATE and abs(sd) <= strut_law.STICK_VELOCITY):
             slide[i], breakout[i] = strut_law.friction_levels(i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
             if breakout[i] > 0.0 or slide[i] > 0.0:
                 cand[i] = True

@@ -29,6 +29,7 @@ from .airframe import N_STRUT_ROWS, N_WHEEL_ROWS, quantities, rhs
 from .steppeaks import (C_COLLAPSED, C_EVALS, C_PEAK_EVALS, C_PEAK_SKIPPED, C_PEAK_TIRE_CALLS,  # noqa: F401
                         C_REJECTED, C_STEPS, C_TIRE_CALLS, MEMO_POINTS, N_COUNTS, PEAK_SKIP_SAFETY, PEAK_THETA,
                         V_ROWS, dense, record, track_step)
+from .window import W_OF_F, W_PENDING, entered, entry, set_windows
 
 # Dormand-Prince 5(4) tableau.
 DP_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
@@ -50,6 +51,8 @@ DP_P = np.array([
     [0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
     [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]])
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
+#: Tries to end a step on a strut's entry into the stick window (kernels.window); then it switches at the step end.
+MAX_LANDINGS = 4
 
 #: A step below this fraction of the step bound counts as collapsed ...
 COLLAPSED_STEP_FRACTION = 1e-4
@@ -93,7 +96,7 @@ def initial_step(t0, y0, f0, t_end, max_step, rtol, atol, P, wheel_out, strut_ou
 @njit(cache=True, nogil=True)  # runs beside the writing (taxi_sim.dynamics.ahead)
 def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_samples, Y_out, T_out, soft_limit,
            max_steps, counts, wbuf, sbuf, K, A, B, C, E, Pd, V, pk_val, pk_t, pk_aux, qtol, qcap, judge, trace, y_prev,
-           K_prev, h_prev):
+           K_prev, h_prev, wst):
     """Advance until t_end, ``max_steps`` steps, ``soft_limit`` samples written, or the trace is full.
 
     ``y`` and ``f`` (the state and its derivative) are updated in place.
@@ -129,12 +132,27 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
     written = 0
     n_trace = 0
     room = trace.shape[0] - 64
+    win = P.gear.window
+    windows = win.shape[0] > 0 and P.gear.stiction and P.gear.damping
+    T = P.air.T
     for _ in range(max_steps):
         if t >= t_end:
             return t, h_abs, k_sample, written, n_trace, FINISHED
+        if windows and set_windows(T, y, win, wst, atol, rtol):
+            # a strut changed its side of the stick window: f and the quantities at t on the new side
+            rhs(t, y, P, f, wbuf, sbuf, calls)
+            counts[C_EVALS] += 1
+            quantities(P, f[n // 2:], wbuf, sbuf, Q_end, R_end)
+            n_trace = record(t, Q_end, R_end, pk_val, pk_t, pk_aux, judge, trace, n_trace)
+            for k in range(nq):
+                V[0, k] = Q_end[k]
+            for i in range(win.shape[0]):
+                wst[W_OF_F, i] = win[i]
         min_step = 10.0 * (np.nextafter(t, np.inf) - t)
         h_abs = min(max(h_abs, min_step), max_step)
         rejected = False
+        restart = False
+        landings = 0
         while True:
             if h_abs < min_step:
                 return t, h_abs, k_sample, written, n_trace, STEP_TOO_SMALL
@@ -174,6 +192,22 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
             if not finite:
                 return t, h_abs, k_sample, written, n_trace, NON_FINITE
             error_norm = math.sqrt(err2 / n)
+            x_in, who = 2.0, -1
+            if windows:
+                x_in, who = entry(T, y, h, K, Pd, y_new, win, atol, rtol)
+            if x_in <= 1.0 and landings < MAX_LANDINGS:
+                # a sliding strut enters the stick window inside the step: end the step there
+                counts[C_REJECTED] += 1
+                landings += 1
+                h_in = x_in * h
+                if error_norm >= 1.0:
+                    h_in = min(h_in, h_abs * max(MIN_FACTOR, SAFETY * error_norm ** -0.2))
+                if h_in < 1000.0 * min_step:
+                    wst[W_PENDING, who] = 1  # at the step start already: it switches now
+                    restart = True
+                    break
+                h_abs = h_in
+                continue
             if error_norm < 1.0:
                 factor = MAX_FACTOR if error_norm == 0.0 else min(MAX_FACTOR, SAFETY * error_norm ** -0.2)
                 if rejected:
@@ -183,6 +217,14 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
             h_abs *= max(MIN_FACTOR, SAFETY * error_norm ** -0.2)
             rejected = True
             counts[C_REJECTED] += 1
+        if restart:
+            continue
+        if windows:
+            for i in range(win.shape[0]):
+                wst[W_PENDING, i] = 0
+            entered(T, y, y_new, win, wst, atol, rtol)
+            for i in range(win.shape[0]):
+                wst[W_OF_F, i] = win[i]
         # the FSAL evaluation at the step end holds every force of the new state
         quantities(P, f_new[n // 2:], wbuf, sbuf, Q_end, R_end)
         n_trace = track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, qcap, judge, trace, n_trace,

@@ -43,6 +43,9 @@ MIN_BEARING_SPACING = 1e-3
 STICK_VELOCITY = 0.005
 #: Time constant [s] with which a sticking strut's stroke rate is brought to zero (S5).
 STICK_TIME = 0.02
+#: Which side of the stick window a strut's friction takes (S5): by its stroke rate (WINDOW_STATE), or held
+#: by the stepper for one step (inside; outside sliding with s' > 0; outside with s' < 0).
+WINDOW_STATE, WINDOW_IN, WINDOW_OUT_UP, WINDOW_OUT_DOWN = 0, 1, 2, 3
 
 # Rows of the per-strut parameter array SP (rows x n_struts).
 (STROKE, AREA, V0, P_REF, S_REF, EXPONENT, P_ATM, MAX_AIR, K_STOP, C_STOP, SEAL, MU_BEARING,
@@ -96,7 +99,7 @@ def friction_levels(i, s, drag, SP):
 
 
 @njit(cache=True)
-def _strut(i, s, sd, drag, SP, PIN, damping, out, sliding):
+def _strut(i, s, sd, drag, SP, PIN, damping, out, sliding, window=WINDOW_STATE):
     air = air_force(i, s, SP)
     over = s - SP[STROKE, i]
     stop = 0.0
@@ -113,8 +116,13 @@ def _strut(i, s, sd, drag, SP, PIN, damping, out, sliding):
         hyd = SP[OIL_AH3, i] / (2.0 * (SP[DISCHARGE, i] * a) ** 2) * sd * abs(sd)
         slide, _ = friction_levels(i, s, drag, SP)
         if sliding:
-            if abs(sd) > STICK_VELOCITY:
-                fric = slide if sd > 0.0 else -slide
+            if window == WINDOW_STATE:
+                if abs(sd) > STICK_VELOCITY:
+                    fric = slide if sd > 0.0 else -slide
+            elif window == WINDOW_OUT_UP:
+                fric = slide
+            elif window == WINDOW_OUT_DOWN:
+                fric = -slide
         else:
             fric = slide * math.tanh(sd / FRICTION_VELOCITY)
         if s < 0.0 or over > 0.0:
@@ -140,13 +148,13 @@ def strut_force(i, s, sd, drag, SP, PIN, damping, out):
 
 
 @njit(cache=True)
-def strut_force_sliding(i, s, sd, drag, SP, PIN, damping, out):
+def strut_force_sliding(i, s, sd, drag, SP, PIN, damping, out, window=WINDOW_STATE):
     """:func:`strut_force` with Karnopp's sliding friction (S5): F_c sign(s') outside the stick window, 0 inside.
 
     Inside the window the caller solves the friction that holds the stroke
     (kernels.airframe) and limits it to the breakout of :func:`friction_levels`.
     """
-    return _strut(i, s, sd, drag, SP, PIN, damping, out, True)
+    return _strut(i, s, sd, drag, SP, PIN, damping, out, True, window)
 
 
 @njit(cache=True)
