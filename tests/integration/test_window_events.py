@@ -12,7 +12,7 @@ import pytest
 
 from taxi_sim import load_scenario, simulate
 from taxi_sim.dynamics.stepper import CompiledStepper
-from test_benchmark_reference import _flat, _sampled_peaks
+from integration.test_benchmark_reference import _flat, _sampled_peaks
 
 ROOT = Path(__file__).resolve().parents[2]
 
