@@ -79,7 +79,7 @@ def test_compiled_stepper_takes_scipys_steps():
     sb = np.empty((airframe.N_STRUT_ROWS, model.n_struts))
     counts = np.zeros(dopri.N_COUNTS, dtype=np.int64)
     airframe.rhs(0.0, y, P, f, wb, sb, counts[3:4])
-    h = dopri.initial_step(0.0, y, f, sc.duration, 0.004, sc.rtol, sc.atol, P, wb, sb, counts)
+    h = 0.0  # dopri5's first call takes the starting step, scipy's (Hairer, Norsett & Wanner, Sec. II.4)
     nq = airframe.q_offsets(len(model.station_names), model.n_struts, model.n_wheels)[1]
     V, pv, pt, pa = np.zeros((dopri.V_ROWS, nq)), np.full((2, nq), -np.inf), np.zeros((2, nq)), np.zeros((2, nq))
     got_t = []

@@ -29,7 +29,11 @@ import warnings
 
 from .. import __version__
 from .common import Parser
-from .errors import run_guarded
+from .errors import hold_collector, release_collector, run_guarded
+
+#: Commands that turn the garbage collector back on themselves when their set-up is over (``started``),
+#: or end soon enough to keep it off (``check``); every other command gets it back before it starts.
+COLLECTOR_HELD_BY = frozenset({"run", "check"})
 
 #: The command modules, in the order of ``taxi-sim --help``.
 COMMANDS = ("run", "tire", "check", "plot", "sweep", "benchmark", "modes", "drop_test", "profile", "aircraft")
@@ -88,6 +92,7 @@ def console() -> None:
     """
     global CONSOLE
     CONSOLE = True
+    hold_collector()
     try:
         code = main()
     except SystemExit as exc:
@@ -126,6 +131,8 @@ def _within_memory(func):
     from .common import check_memory_limit
 
     def checked(args):
+        if args.command not in COLLECTOR_HELD_BY:
+            release_collector()
         check_memory_limit()
         return func(args)
 

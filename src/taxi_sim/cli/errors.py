@@ -22,6 +22,7 @@ operating-system error is bad input before it and a failed run after it.
 
 from __future__ import annotations
 
+import gc
 import os
 import signal
 import sys
@@ -37,9 +38,38 @@ def started(args) -> None:
     Prints the notes gathered while the options were read (bare numbers).
     """
     args._started = True
+    release_collector()
     for line in getattr(args, "_notes", ()):
         print(line, file=sys.stderr)
     args._notes = []
+
+
+#: True while :func:`hold_collector` keeps Python's cyclic garbage collector off.
+_COLLECTOR_HELD = [False]
+
+
+def hold_collector() -> None:
+    """Turn the cyclic garbage collector off while the ``taxi-sim`` process starts.
+
+    Importing numba and loading the compiled code make about 10^5 objects that live as long as
+    the process; the collector would walk them again and again while they are made (about 0.05 s
+    of the bench-mark's start-up). Only the console script calls this: a command ends with its
+    process. Reference counting still frees everything that holds no cycle.
+    """
+    gc.disable()
+    _COLLECTOR_HELD[0] = True
+
+
+def release_collector() -> None:
+    """The collector back on, past the objects made so far (``gc.freeze``), if :func:`hold_collector` held it.
+
+    Called when a command's set-up is over (:func:`started`), or before any command that does
+    not mark its start (see :func:`taxi_sim.cli.main`).
+    """
+    if _COLLECTOR_HELD[0]:
+        _COLLECTOR_HELD[0] = False
+        gc.freeze()
+        gc.enable()
 
 
 def _os_message(exc: OSError) -> str:

@@ -75,7 +75,7 @@ class CompiledStepper:
 
     def _start(self):
         """State derivative, starting step, and the peaks and trace at t = 0."""
-        c, d, sc = self.c, self.d, self.scenario
+        c, d = self.c, self.d
         # dy/dt at t = 0 through the output evaluation's entry point (the same forces as the right-hand
         # side's): one compiled function fewer to load at start-up
         nd = self.model.n
@@ -91,9 +91,8 @@ class CompiledStepper:
         self._quantities(self.P, self.f[self.model.n:], self.wbuf, self.sbuf, Q, R)
         self.V[0] = Q
         n = self._record(0.0, Q, R, self.pk_val, self.pk_t, self.pk_aux, self.judge, self.trace, 0)
-        h = d.initial_step(0.0, self.y, self.f, self.duration, self.max_step, sc.rtol, sc.atol, self.P,
-                           self.wbuf, self.sbuf, self.counts)
-        return h, self.trace[:n].copy()
+        # the first call of dopri5 takes the starting step (h <= 0)
+        return 0.0, self.trace[:n].copy()
 
     def batches(self):
         d, sc, m = self.d, self.scenario, self.model

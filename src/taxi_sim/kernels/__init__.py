@@ -85,7 +85,48 @@ def njit(*args, **kwargs):
         _configured = True
     import numba
 
-    return numba.njit(*args, **kwargs)
+    if not kwargs.get("cache") or args:
+        return numba.njit(*args, **kwargs)
+
+    def decorate(f):
+        dispatcher = numba.njit(**kwargs)(f)
+        cache = getattr(dispatcher, "_cache", None)
+        if type(cache).__name__ == "FunctionCache":
+            cache.__class__ = _quick_load_class(type(cache))
+        return dispatcher
+
+    return decorate
+
+
+_QUICK = {}
+
+
+def _quick_load_class(base):
+    """``base`` (numba's ``FunctionCache``) loading cached machine code without numba's full set-up.
+
+    numba refreshes its target context before it loads a cached function: it imports and
+    installs the typing and lowering registries of everything it can compile (its array,
+    linear-algebra, random, typed-container, jitclass and CFFI support: about 0.1 s at
+    start-up), which only compiling uses. Loading needs the runtime (NRT), which this
+    initializes. A compilation, of a signature not in the cache or after a change of the
+    kernels, goes through numba's compiler, which refreshes both contexts in full first; a
+    load that fails here is retried by numba's own path.
+    """
+    cls = _QUICK.get(base)
+    if cls is None:
+        from numba.core.runtime import rtsys
+
+        class QuickLoadCache(base):
+            def load_overload(self, sig, target_context):
+                rtsys.initialize(target_context)
+                try:
+                    loaded = self._load_overload(sig, target_context)
+                except Exception:  # numba's own path: full set-up, then the load (or a compilation)
+                    loaded = None
+                return loaded if loaded is not None else base.load_overload(self, sig, target_context)
+
+        cls = _QUICK[base] = QuickLoadCache
+    return cls
 
 
 class _NoBlasCheck:

@@ -29,6 +29,7 @@ from .airframe import N_STRUT_ROWS, N_WHEEL_ROWS, quantities, rhs
 from .steppeaks import (C_COLLAPSED, C_EVALS, C_PEAK_EVALS, C_PEAK_SKIPPED, C_PEAK_TIRE_CALLS,  # noqa: F401
                         C_REJECTED, C_STEPS, C_TIRE_CALLS, MEMO_POINTS, N_COUNTS, PEAK_SKIP_SAFETY, PEAK_THETA,
                         V_ROWS, dense, record, track_step)
+from .strut import WINDOW_STATE
 from .window import W_OF_F, W_PENDING, entered, entry, set_windows
 
 # Dormand-Prince 5(4) tableau.
@@ -71,7 +72,7 @@ def _rms(x):
     return math.sqrt(s / x.shape[0])
 
 
-@njit(cache=True)
+@njit
 def initial_step(t0, y0, f0, t_end, max_step, rtol, atol, P, wheel_out, strut_out, counts):
     """The starting step of scipy's RK45 (Hairer, Norsett & Wanner, Sec. II.4)."""
     n = y0.shape[0]
@@ -108,6 +109,8 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
     (rows MAX, MIN) and the judged stations' values into ``trace``;
     ``y_prev``, ``K_prev``, ``h_prev`` (1,) keep the last step (h_prev 0: none).
 
+    ``h_abs`` <= 0 starts a run: the first step is then :func:`initial_step`'s.
+
     Returns
     -------
     t, h_abs, k_sample, written, n_trace, status
@@ -135,6 +138,11 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
     win = P.gear.window
     windows = win.shape[0] > 0 and P.gear.stiction and P.gear.damping
     T = P.air.T
+    if h_abs <= 0.0:
+        # the run's first call: its starting step, every strut's window by its rate as at the start (the
+        # same from a replay); inside this entry point, one compiled function fewer to load at start-up
+        win[:] = WINDOW_STATE
+        h_abs = initial_step(t, y, f, t_end, max_step, rtol, atol, P, wbuf, sbuf, counts)
     for _ in range(max_steps):
         if t >= t_end:
             return t, h_abs, k_sample, written, n_trace, FINISHED
