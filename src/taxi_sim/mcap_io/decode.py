@@ -79,6 +79,7 @@ class ChannelDecoder:
         self.schema_name, self.schema_encoding = name, sencoding
         self.json_rows: list = []  # (log_time, dict) for JSON
         self.fields: dict[str, str] = {}  # name -> JSON type
+        self.nested_types: dict[str, str] = {}
         self.capacity = capacity
         self.out = None
         self._fixed = None
@@ -87,16 +88,17 @@ class ChannelDecoder:
                 raise Unreadable(f"protobuf messages need a protobuf schema (a FileDescriptorSet), "
                                  f"got schema encoding {sencoding!r}")
             try:
-                fields = pb.message_fields(data, name)
+                tree = pb.message_fields(data, name)
             except (pb.DecodeError, UnicodeDecodeError) as err:
                 raise Unreadable(f"schema {name!r} is not a usable FileDescriptorSet: {err}") from None
-            self.proto = {number: (fname, ptype) for fname, number, ptype in fields}
-            self.fields = {fname: pb.JSON_TYPE[ptype] for fname, _, ptype in fields}
-            if [number for _, number, _ in fields] == list(range(1, len(fields) + 1)):
-                lay = pb.layout([(fname, ptype) for fname, _, ptype in fields])
-                if lay is not None:
-                    self._fixed = _Fixed(lay, [fname for fname, _, _ in fields],
-                                         [ptype for _, _, ptype in fields])
+            self.proto = _numbers(tree)
+            self.nested_types = {t[0]: t[4] for t in tree if t[3] is not None}  # field -> message type
+            self.flat = pb.flat_fields(tree)  # nested messages' values as 'field.sub'
+            self.fields = {fname: pb.JSON_TYPE[ptype] for fname, ptype in self.flat}
+            spec = pb.layout_fields(tree)
+            lay = pb.layout(spec) if spec is not None else None
+            if lay is not None:
+                self._fixed = _Fixed(lay, [f for f, _ in self.flat], [p for _, p in self.flat])
         elif encoding == "json":
             self.properties = {}
             if sencoding == "jsonschema" and data:
@@ -116,8 +118,7 @@ class ChannelDecoder:
 
     def _columns(self) -> _Columns:
         if self.out is None:
-            self.out = _Columns({fname: pb.numpy_dtype(ptype) for fname, ptype in self.proto.values()},
-                                self.capacity)
+            self.out = _Columns({fname: pb.numpy_dtype(ptype) for fname, ptype in self.flat}, self.capacity)
         return self.out
 
     # ------------------------------------------------------------------ input
@@ -150,12 +151,9 @@ class ChannelDecoder:
         if self.encoding == "json":
             self.json_rows.append((log_time, self._json(data, len(self.json_rows))))
             return
-        values = {fname: pb.default(ptype) for fname, ptype in self.proto.values()}
+        values = {fname: pb.default(ptype) for fname, ptype in self.flat}
         try:
-            for number, wire, raw in pb.fields_of(data):
-                if number in self.proto:
-                    fname, ptype = self.proto[number]
-                    values[fname] = pb.scalar(ptype, wire, raw)
+            _decode_into(values, self.proto, data, "")
         except (pb.DecodeError, UnicodeDecodeError) as err:
             raise Unreadable(f"a message at log time {log_time} ns does not decode as "
                              f"{self.schema_name}: {err}") from None
@@ -202,6 +200,26 @@ class ChannelDecoder:
 
     def describe(self) -> dict:
         return {"name": self.schema_name, "encoding": self.encoding, "fields": dict(self.fields)}
+
+
+def _numbers(tree: list) -> dict:
+    """Field number -> (name, type, the same for a nested message's fields or None)."""
+    return {number: (name, ptype, None if children is None else _numbers(children))
+            for name, number, ptype, children, _ in tree}
+
+
+def _decode_into(values: dict, proto: dict, data: bytes, prefix: str) -> None:
+    """Decode one message's fields into ``values`` (nested messages' fields as ``prefix + 'field.sub'``)."""
+    for number, wire, raw in pb.fields_of(data):
+        if number not in proto:
+            continue  # an unknown field: skipped, as protobuf decoders do
+        fname, ptype, sub = proto[number]
+        if sub is None:
+            values[prefix + fname] = pb.scalar(ptype, wire, raw)
+        elif wire != 2:
+            raise pb.DecodeError(f"wire type {wire} for field {prefix + fname!r}, which holds a message")
+        else:  # a message field given twice is merged, as protobuf decoders do
+            _decode_into(values, sub, raw, f"{prefix}{fname}.")
 
 
 def _u64(chunk: np.ndarray, offsets: np.ndarray) -> np.ndarray:

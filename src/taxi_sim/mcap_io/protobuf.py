@@ -99,40 +99,56 @@ def _int(number: int, value: int) -> bytes:
 
 
 def descriptor_set(full_name: str, fields: dict[str, str],
-                   descriptions: dict[str, str] | None = None) -> bytes:
-    """A serialized FileDescriptorSet holding one proto3 message type.
+                   descriptions: dict[str, str] | None = None,
+                   nested: tuple = ()) -> bytes:
+    """A serialized FileDescriptorSet holding one proto3 message type (and the types its fields hold).
 
     Parameters
     ----------
     full_name : str
         ``package.Message`` (e.g. ``taxi_sim.Strut``): the MCAP schema name.
     fields : dict
-        Field name -> JSON type; field numbers 1, 2, ... in this order.
+        Field name -> JSON type, or ``.package.Message`` (a field holding a
+        message of a type given in ``nested``); field numbers 1, 2, ... in this order.
     descriptions : dict, optional
         Field name -> text, stored as the field's leading comment
         (``SourceCodeInfo``), where descriptor-aware tools show it.
+    nested : tuple, optional
+        ``(full_name, fields, descriptions)`` of each other message type of the
+        same package, written after the first in the same file.
     """
-    return _descriptor_set(full_name, tuple(fields.items()), tuple((descriptions or {}).items()))
+    messages = ((full_name, tuple(fields.items()), tuple((descriptions or {}).items())),)
+    messages += tuple((n, tuple(f.items()), tuple((d or {}).items())) for n, f, d in nested)
+    return _descriptor_set(messages)
 
 
 @lru_cache(maxsize=256)
-def _descriptor_set(full_name: str, fields: tuple, descriptions: tuple) -> bytes:
-    """Cached body of :func:`descriptor_set`."""
-    package, _, message = full_name.rpartition(".")
-    body = _str(1, message)                                   # DescriptorProto.name
-    locations = b""
-    descriptions = dict(descriptions)
-    for i, (name, kind) in enumerate(fields):
-        f = _str(1, name) + _int(3, i + 1) + _int(4, LABEL_OPTIONAL) + _int(5, PROTO_TYPE[kind])
-        body += _len(2, f)                                    # DescriptorProto.field
-        text = descriptions.get(name)
-        if text:
-            # Location{path = [4 (message_type), 0, 2 (field), i] packed, span = [0, 0, 0], leading_comments}
-            path = b"".join(varint(v) for v in (4, 0, 2, i))
-            loc = _len(1, path) + _len(2, b"\0\0\0") + _str(3, " " + str(text))
-            locations += _len(1, loc)
+def _descriptor_set(messages: tuple) -> bytes:
+    """Cached body of :func:`descriptor_set`: one file, its message types in order."""
+    package = messages[0][0].rpartition(".")[0]
+    types, locations = b"", b""
+    for m, (full_name, fields, descriptions) in enumerate(messages):
+        if full_name.rpartition(".")[0] != package:
+            raise ValueError(f"message type {full_name!r} is not in package {package!r}")
+        body = _str(1, full_name.rpartition(".")[2])          # DescriptorProto.name
+        descriptions = dict(descriptions)
+        for i, (name, kind) in enumerate(fields):
+            f = _str(1, name) + _int(3, i + 1) + _int(4, LABEL_OPTIONAL)
+            if kind.startswith("."):                          # a message: type 11, type_name (6)
+                f += _int(5, TYPE_MESSAGE) + _str(6, kind)
+            else:
+                f += _int(5, PROTO_TYPE[kind])
+            body += _len(2, f)                                # DescriptorProto.field
+            text = descriptions.get(name)
+            if text:
+                # Location{path = [4 (message_type), m, 2 (field), i] packed, span = [0, 0, 0], leading_comments}
+                path = b"".join(varint(v) for v in (4, m, 2, i))
+                loc = _len(1, path) + _len(2, b"\0\0\0") + _str(3, " " + str(text))
+                locations += _len(1, loc)
+        types += _len(4, body)                                # FileDescriptorProto.message_type
+    full_name = messages[0][0]
     file = (_str(1, full_name.replace(".", "/") + ".proto") + (_str(2, package) if package else b"")
-            + _len(4, body) + (_len(9, locations) if locations else b"") + _str(12, "proto3"))
+            + types + (_len(9, locations) if locations else b"") + _str(12, "proto3"))
     return _len(1, file)                                      # FileDescriptorSet.file
 
 
@@ -160,9 +176,12 @@ class Layout:
 
 
 def layout(fields) -> Layout | None:
-    """The fixed layout of a message type, fields (name, protobuf type) in number order 1, 2, ...
+    """The fixed layout of a message type, fields in number order 1, 2, ...
 
-    None when a field has no fixed size (a string, a varint integer).
+    Each field is ``(name, protobuf type)``, or ``(name, fields)`` for a field
+    holding a message (itself of fixed layout: its length is the same in every
+    message); such a field's values are named ``name.sub`` (as Foxglove's
+    message paths name them). None when a field has no fixed size (a string, a varint integer).
     """
     return _layout(tuple(fields))
 
@@ -173,6 +192,16 @@ def _layout(fields: tuple) -> Layout | None:
     template = bytearray()
     offsets, dtypes = {}, {}
     for number, (name, ptype) in enumerate(fields, start=1):
+        if isinstance(ptype, tuple):  # a nested message: key, length, its own fixed layout
+            sub = _layout(ptype)
+            if sub is None:
+                return None
+            template += key(number, 2) + varint(sub.size)
+            for k, o in sub.offsets.items():
+                offsets[f"{name}.{k}"] = len(template) + o
+                dtypes[f"{name}.{k}"] = sub.dtypes[k]
+            template += sub.template
+            continue
         if ptype not in FIXED:
             return None
         wire, size, dtype = FIXED[ptype]
@@ -228,40 +257,106 @@ def fields_of(buf) -> list[tuple[int, int, object]]:
     return out
 
 
-def message_fields(schema_data: bytes, full_name: str) -> list[tuple[str, int, int]]:
-    """(name, number, type) of each field of ``full_name`` in a FileDescriptorSet.
+#: Deepest nesting of message fields the reader follows (taxi-sim writes one level).
+MAX_DEPTH = 8
 
-    Raises
-    ------
-    DecodeError
-        The bytes are not a FileDescriptorSet, the type is not in it, or a field
-        is not a scalar (nested messages and repeated fields are not flat records).
-    """
+
+def _message_types(schema_data: bytes) -> dict:
+    """Full name (no leading dot) -> the raw fields of every message type of a FileDescriptorSet,
+    nested types included: a list of (name, number, type, label, type_name)."""
+    types: dict = {}
+
+    def walk(msg: bytes, prefix: str) -> None:
+        parts = fields_of(msg)
+        name = next((v.decode() for k, wt, v in parts if k == 1 and wt == 2), "")
+        full = f"{prefix}.{name}" if prefix else name
+        out = []
+        for k, wt, v in parts:
+            if k == 2 and wt == 2:                            # DescriptorProto.field
+                info = {num: val for num, _, val in fields_of(v)}
+                out.append((info.get(1, b"").decode(), int(info.get(3, 0)), info.get(5),
+                            info.get(4, LABEL_OPTIONAL), info.get(6, b"").decode()))
+            elif k == 3 and wt == 2:                          # DescriptorProto.nested_type
+                walk(v, full)
+        types.setdefault(full, out)
+
     for fnum, _, file in fields_of(schema_data):
         if fnum != 1 or not isinstance(file, bytes):
             continue
         parts = fields_of(file)
         package = next((v.decode() for n, w, v in parts if n == 2 and w == 2), "")
         for n, w, msg in parts:
-            if n != 4 or w != 2:
-                continue
-            mparts = fields_of(msg)
-            name = next((v.decode() for k, wt, v in mparts if k == 1 and wt == 2), "")
-            if (f"{package}.{name}" if package else name) != full_name.lstrip("."):
-                continue
-            out = []
-            for k, wt, fbytes in mparts:
-                if k != 2 or wt != 2:
-                    continue
-                info = {num: v for num, _, v in fields_of(fbytes)}
-                fname = info.get(1, b"").decode()
-                ftype, label = info.get(5), info.get(4, LABEL_OPTIONAL)
-                if label == LABEL_REPEATED or ftype not in JSON_TYPE:
-                    raise DecodeError(f"field {fname!r} is not a single scalar (type {ftype}, "
-                                      f"label {label}); only flat records are read")
-                out.append((fname, int(info.get(3, 0)), int(ftype)))
-            return out
-    raise DecodeError(f"message type {full_name!r} is not in the schema's FileDescriptorSet")
+            if n == 4 and w == 2:
+                walk(msg, package)
+    return types
+
+
+def message_fields(schema_data: bytes, full_name: str) -> list[tuple]:
+    """(name, number, type, children, type name) of each field of ``full_name`` in a FileDescriptorSet.
+
+    ``children`` is None for a scalar, and the same list for a field holding
+    a message (``TYPE_MESSAGE``, its type name, without the leading dot, looked up in the set).
+
+    Raises
+    ------
+    DecodeError
+        The bytes are not a FileDescriptorSet, the type is not in it, or a field
+        is repeated, of an unknown type, or nests messages deeper than
+        :data:`MAX_DEPTH` (a recursive type): only records of single values are read.
+    """
+    types = _message_types(schema_data)
+
+    def resolve(name: str, depth: int) -> list:
+        if depth > MAX_DEPTH:
+            raise DecodeError(f"message type {name!r} nests messages more than {MAX_DEPTH} deep "
+                              "(a recursive type?); only records of single values are read")
+        out = []
+        for fname, number, ftype, label, type_name in types[name]:
+            if label == LABEL_REPEATED:
+                raise DecodeError(f"field {fname!r} is repeated; only records of single values are read")
+            if ftype == TYPE_MESSAGE:
+                sub = type_name.lstrip(".")
+                if sub not in types:
+                    raise DecodeError(f"field {fname!r} holds message type {type_name!r}, which is not in "
+                                      "the schema's FileDescriptorSet")
+                out.append((fname, number, TYPE_MESSAGE, resolve(sub, depth + 1), sub))
+            elif ftype in JSON_TYPE:
+                out.append((fname, number, int(ftype), None, ""))
+            else:
+                raise DecodeError(f"field {fname!r} is not a single scalar or message (type {ftype}, "
+                                  f"label {label}); only records of single values are read")
+        return out
+
+    if full_name.lstrip(".") not in types:
+        raise DecodeError(f"message type {full_name!r} is not in the schema's FileDescriptorSet")
+    return resolve(full_name.lstrip("."), 0)
+
+
+def flat_fields(tree: list, prefix: str = "") -> list[tuple[str, int]]:
+    """(dotted name, scalar type) of every value of a :func:`message_fields` tree, in order."""
+    out = []
+    for name, _, ptype, children, _ in tree:
+        if children is None:
+            out.append((prefix + name, ptype))
+        else:
+            out += flat_fields(children, f"{prefix}{name}.")
+    return out
+
+
+def layout_fields(tree: list):
+    """The :func:`layout` argument of a :func:`message_fields` tree; None if its numbers are not 1, 2, ..."""
+    if [t[1] for t in tree] != list(range(1, len(tree) + 1)):
+        return None
+    out = []
+    for name, _, ptype, children, _ in tree:
+        if children is None:
+            out.append((name, ptype))
+        else:
+            sub = layout_fields(children)
+            if sub is None:
+                return None
+            out.append((name, sub))
+    return tuple(out)
 
 
 def scalar(ptype: int, wire: int, raw) -> object:

@@ -33,7 +33,7 @@ import numpy as np
 from ..errors import InputError
 from ..results.outpaths import note_input
 from ..results.history import TimeHistory
-from . import decode
+from . import decode, groups
 from .summary import chunk_index, damage_note, read_status  # noqa: F401 - read_status re-exported
 from .writer import MAGIC, RUN_STATUS
 
@@ -173,6 +173,7 @@ class _Reader:
         self.view = memoryview(data)
         self.schemas: dict[int, tuple[str, str, bytes]] = {}
         self.decoders: dict[int, decode.ChannelDecoder] = {}
+        self.channel_metadata: dict[int, dict] = {}
         self.metadata: dict[str, dict] = {}
         self.attachments: dict[str, bytes] = {}
         self.media_types: dict[str, str] = {}
@@ -301,8 +302,9 @@ class _Reader:
         elif op == _OP_CHANNEL:
             cid, sid = struct.unpack_from("<HH", body, 0)
             topic, p = _string(body, 4)
-            encoding, _ = _string(body, p)
+            encoding, p = _string(body, p)
             if cid not in self.decoders:
+                self.channel_metadata[cid] = _string_map(body, p)
                 schema = self.schemas.get(sid) if sid else None
                 try:
                     self.decoders[cid] = decode.ChannelDecoder(topic, encoding, schema,
@@ -429,17 +431,18 @@ class _Reader:
     # ------------------------------------------------------------------ result
     def _result(self, complete: bool, pos: int, stop: str | None) -> McapRun:
         profile, library = self.header
-        by_topic: dict[str, list] = {}
+        by_topic: dict[str, list] = {}  # logical topic -> [(ns, columns, schema)] from its channels
         for cid, dec in self.decoders.items():
-            by_topic.setdefault(dec.topic, []).append(dec)
+            for topic, part in self._topics_of(cid, dec):
+                by_topic.setdefault(topic, []).append(part)
         topics, times, schemas = {}, {}, {}
-        for topic, decs in by_topic.items():
+        for topic, parts in by_topic.items():
             try:
-                ns, cols = decode.merge([d.result() for d in decs])
+                ns, cols = decode.merge([(ns, cols) for ns, cols, _ in parts])
             except decode.Unreadable as err:
                 raise InputError(f"topic {topic!r}: {err}", file=self.path) from None
             topics[topic], times[topic] = cols, ns
-            schemas[topic] = decs[0].describe()
+            schemas[topic] = parts[0][2]
         if self.damaged and times:  # a lost chunk holds part of some topics: keep the times every topic has
             shared = None
             for t in times.values():
@@ -472,6 +475,14 @@ class _Reader:
                        path=self.path, times_ns=ref, schemas=schemas, attachments=self.attachments,
                        attachment_media_types=self.media_types, complete=complete, library=library,
                        profile=profile, chunk_count=self.chunk_count, damaged=self.damaged)
+
+
+    def _topics_of(self, cid: int, dec: decode.ChannelDecoder) -> list:
+        """(logical topic, (ns, columns, schema)) of a channel: itself, or the topics its message groups."""
+        try:
+            return groups.split(dec, self.channel_metadata.get(cid, {}))
+        except ValueError as err:
+            raise InputError(f"topic {dec.topic!r}: {err}", file=self.path) from None
 
 
 #: Record opcodes a taxi-sim file's data section holds (a byte there that is none of them: a damaged header).

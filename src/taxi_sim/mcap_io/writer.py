@@ -47,6 +47,7 @@ from ..results.outpaths import open_new, replace_into_place
 from . import protobuf as pb
 from .chunks import MAGIC, ChunkBuilder, summary
 from .columns import as_int, as_text, column, schema_names, time_ns
+from .groups import GroupWriting
 
 __all__ = ["FIELD_TYPES", "MAGIC", "RUN_STATUS", "McapWriter", "as_text"]
 
@@ -83,8 +84,11 @@ class _Topic:
     sequence: int = 0
 
 
-class McapWriter:
+class McapWriter(GroupWriting):
     """Streaming MCAP sink: zstd chunks of protobuf messages, one schema per kind of topic.
+
+    :meth:`add_group` declares a channel holding several topics as fields of
+    one message (:mod:`.groups`: one channel per kind of component).
 
     Parameters
     ----------
@@ -127,6 +131,7 @@ class McapWriter:
         self.message_count = 0
         self.status: str | None = None
         self._topics: dict[str, _Topic] = {}
+        self._groups: dict[str, tuple] = {}
         self._schemas: dict[str, tuple[int, bytes]] = {}
         self._schema_records: list[Schema] = []
         self._channels: list[Channel] = []
@@ -210,6 +215,16 @@ class McapWriter:
             raise ValueError(f"topic must be a non-empty string, got {topic!r}")
         if topic in self._topics:
             raise ValueError(f"topic {topic!r} is already declared")
+        self._check_fields(topic, fields, descriptions)
+        descriptions = {k: str(v) for k, v in (descriptions or {}).items()}
+        short, long = schema_names(topic)
+        schema_id = self._schema_id(dict(fields), descriptions, short, long)
+        names = tuple(fields)
+        self._declare(topic, schema_id, {"title": str(title)} if title else {}, names,
+                      tuple(fields[n] for n in names), tuple((n, pb.PROTO_TYPE[fields[n]]) for n in names))
+
+    @staticmethod
+    def _check_fields(topic: str, fields: Mapping[str, str], descriptions) -> None:
         if not fields:
             raise ValueError(f"topic {topic!r} needs at least one field")
         for name, kind in fields.items():
@@ -219,21 +234,25 @@ class McapWriter:
             if kind not in FIELD_TYPES:
                 raise ValueError(f"topic {topic!r}, field {name!r}: type must be one of "
                                  f"{FIELD_TYPES}, got {kind!r}")
-        descriptions = {k: str(v) for k, v in (descriptions or {}).items()}
-        unknown = set(descriptions) - set(fields)
+        unknown = set(descriptions or {}) - set(fields)
         if unknown:
             raise ValueError(f"topic {topic!r}: descriptions for unknown fields {sorted(unknown)}")
-        short, long = schema_names(topic)
-        schema_id = self._schema_id(dict(fields), descriptions, short, long)
+
+    def _declare(self, topic: str, schema_id: int, metadata: dict, names: tuple, types: tuple,
+                 spec_fields: tuple) -> None:
+        """Write the Channel record of a topic and keep its record layout.
+
+        ``names``, ``types``: its columns (a nested message's as ``field.sub``) and their JSON
+        types, in layout order; ``spec_fields``: the :func:`.protobuf.layout` argument.
+        """
         channel = Channel(id=len(self._channels) + 1, topic=topic, message_encoding=ENCODING,
-                          metadata={"title": str(title)} if title else {}, schema_id=schema_id)
+                          metadata=metadata, schema_id=schema_id)
         b = RecordBuilder()
         channel.write(b)
         self._write(b.end())
         self._channels.append(channel)
-        names = tuple(fields)
-        spec = _Topic(channel.id, names, tuple(fields[n] for n in names), frozenset(names))
-        lay = pb.layout([(n, pb.PROTO_TYPE[fields[n]]) for n in names])
+        spec = _Topic(channel.id, names, types, frozenset(names))
+        lay = pb.layout(spec_fields)
         if lay is not None:
             spec.size = _HEADER + lay.size
             template = bytearray(struct.pack("<BQHIQQ", Opcode.MESSAGE, spec.size - 9, channel.id,
@@ -247,11 +266,11 @@ class McapWriter:
         self._topics[topic] = spec
         self._channel_counts[channel.id] = 0
 
-    def _schema_id(self, fields, descriptions, short: str, long: str) -> int:
+    def _schema_id(self, fields, descriptions, short: str, long: str, nested: tuple = ()) -> int:
         candidates, suffix = [short, long], 2
         while True:
             for name in candidates:
-                data = pb.descriptor_set(name, fields, descriptions)
+                data = pb.descriptor_set(name, fields, descriptions, nested)
                 known = self._schemas.get(name)
                 if known is None:
                     schema = Schema(id=len(self._schema_records) + 1, name=name, encoding=ENCODING,

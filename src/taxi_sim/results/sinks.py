@@ -97,6 +97,7 @@ class McapSink:
         self.flush_seconds = flush_seconds
         self.force = force
         self.writer = None
+        self._channels = {}  # file channel -> the logical topics it holds
         self.final_path = None
         self.partial_path = None
         self.recovered = []
@@ -170,6 +171,7 @@ class McapSink:
 
     def _start(self, model, trim, topics, metadata):
         from ..mcap_io import McapWriter
+        from ..mcap_io.groups import file_channels
         from .outputs import DESCRIPTIONS
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -179,9 +181,15 @@ class McapSink:
                                                                    + ".reserve"))
         interrupts.file_started(self)  # only the main thread can finish it: the watchdog never leaves now
         self.writer = McapWriter(self.partial_path, profile="", atomic=False)
-        for topic, fields in topics.items():
-            self.writer.add_topic(topic, fields, title=f"taxi-sim {topic}",
-                                  descriptions={f: DESCRIPTIONS[f] for f in fields if f in DESCRIPTIONS})
+        self._channels = file_channels(topics)  # one channel per kind of component: /struts, /wheels
+        for channel, members in self._channels.items():
+            fields = topics[members[0]]
+            described = {f: DESCRIPTIONS[f] for f in fields if f in DESCRIPTIONS}
+            if members == [channel]:
+                self.writer.add_topic(channel, fields, title=f"taxi-sim {channel}", descriptions=described)
+            else:
+                self.writer.add_group(channel, {m: topics[m] for m in members}, title=f"taxi-sim {channel}",
+                                      descriptions=described)
         for name, data in metadata.items():
             if name == "scenario":  # how exactly the numbers are stored (52: exactly)
                 data = {**data, "output_significant_bits": self.significant_bits or 52}
@@ -215,8 +223,11 @@ class McapSink:
         self._check_room()
         if self.significant_bits is not None:
             outputs = rounded_outputs(outputs, self.significant_bits)
-        for topic, columns in outputs.items():
-            self.writer.write_many(topic, times, columns)
+        for channel, members in self._channels.items():
+            if members == [channel]:
+                self.writer.write_many(channel, times, outputs[channel])
+            else:
+                self.writer.write_group(channel, times, {m: outputs[m] for m in members})
         now = time.monotonic()
         if now - self._last_flush > self.flush_seconds:  # close the chunk: a killed run loses at most this
             self.writer.flush()
