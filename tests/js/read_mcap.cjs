@@ -1,6 +1,7 @@
 // Reads an MCAP file with the TypeScript reader @mcap/core and decodes its protobuf messages the way
 // Foxglove does (protobufjs Root.fromDescriptor on the FileDescriptorSet schema, lookupType(schema name)).
-// Prints JSON: header, per topic the message count, schema, field names, and the first and last message.
+// Prints JSON: header, per channel the message count, schema, channel metadata, and the first and last message
+// (as message paths: nested fields as "field.sub").
 // Usage: NODE_PATH=<node_modules with @mcap/core, fzstd, protobufjs> node read_mcap.cjs FILE [indexed|stream]
 "use strict";
 const fs = require("fs");
@@ -13,10 +14,13 @@ const decompressHandlers = { zstd: (data, size) => fzstd.decompress(data, new Ui
 const file = process.argv[2];
 const mode = process.argv[3] || "indexed";
 
-function plain(obj) {
-  const out = {};
+// A decoded message as {message path: value}: nested messages' fields as "field.sub" (Foxglove's
+// message path /topic.field.sub), non-finite numbers and longs as strings.
+function plain(obj, prefix = "", out = {}) {
   for (const [k, v] of Object.entries(obj)) {
-    out[k] = typeof v === "number" && !Number.isFinite(v) ? String(v) : (typeof v === "object" && v !== null ? String(v) : v);
+    const path = prefix + k;
+    if (typeof v === "object" && v !== null && !(v instanceof Uint8Array) && !Array.isArray(v)) plain(v, path + ".", out);
+    else out[path] = typeof v === "number" && !Number.isFinite(v) ? String(v) : (typeof v === "object" && v !== null ? String(v) : v);
   }
   return out;
 }
@@ -39,7 +43,8 @@ async function main() {
     let t = topics[channel.topic];
     if (!t) {
       t = topics[channel.topic] = { count: 0, schema: schema.name, encoding: channel.messageEncoding,
-                                    schema_encoding: schema.encoding, first: null, last: null, last_time_ns: null };
+                                    schema_encoding: schema.encoding, metadata: Object.fromEntries(channel.metadata),
+                                    first: null, last: null, last_time_ns: null };
     }
     if (!decoders.has(schema.id)) decoders.set(schema.id, decoderFor(schema));
     const value = plain(decoders.get(schema.id)(message.data));

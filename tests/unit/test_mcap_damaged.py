@@ -17,22 +17,39 @@ from taxi_sim.mcap_io.summary import chunk_index as _chunk_index
 FIELDS = {"az_g": "number", "stroke_m": "number"}
 
 
-def written(path, n=4000):
+TOPICS = ("/airframe", "/strut/nose", "/strut/main-left")
+
+
+def written(path, n=4000, grouped=False):
+    """Three topics, one channel each, or /airframe and one /struts channel holding the two struts (a run's file)."""
     t = np.arange(n) * 1e-3
+
+    def cols(k, sl):
+        return {"az_g": np.sin(t[sl]) + k, "stroke_m": np.cos(t[sl]) * (k + 1)}
+
     with McapWriter(path, chunk_size=4096) as out:
-        for topic in ("/airframe", "/strut/nose"):
-            out.add_topic(topic, FIELDS)
+        out.add_topic(TOPICS[0], FIELDS)
+        if grouped:
+            out.add_group("/struts", {topic: FIELDS for topic in TOPICS[1:]})
+        else:
+            for topic in TOPICS[1:]:
+                out.add_topic(topic, FIELDS)
         for i in range(0, n, 250):  # batches, topic after topic, as a run writes them
             sl = slice(i, i + 250)
-            for k, topic in enumerate(("/airframe", "/strut/nose")):
-                out.write_many(topic, t[sl], {"az_g": np.sin(t[sl]) + k, "stroke_m": np.cos(t[sl]) * (k + 1)})
+            out.write_many(TOPICS[0], t[sl], cols(0, sl))
+            if grouped:
+                out.write_group("/struts", t[sl], {topic: cols(k, sl) for k, topic in enumerate(TOPICS[1:], 1)})
+            else:
+                for k, topic in enumerate(TOPICS[1:], 1):
+                    out.write_many(topic, t[sl], cols(k, sl))
     return t
 
 
+@pytest.mark.parametrize("grouped", [False, True], ids=["channel per topic", "grouped"])
 @pytest.mark.parametrize("where", ["payload", "length field", "opcode"])
-def test_a_flipped_bit_loses_its_chunk_only_and_says_which(tmp_path, where):
+def test_a_flipped_bit_loses_its_chunk_only_and_says_which(tmp_path, where, grouped):
     path = tmp_path / "run.mcap"
-    t = written(path)
+    t = written(path, grouped=grouped)
     data = bytearray(path.read_bytes())
     chunks = _chunk_index(data)
     assert len(chunks) >= 5
@@ -55,14 +72,16 @@ def test_a_flipped_bit_loses_its_chunk_only_and_says_which(tmp_path, where):
     assert len(run.times) >= outside.sum()
     ref = read_mcap(path)
     keep = np.isin(ref.times_ns, run.times_ns)
-    for topic in ("/airframe", "/strut/nose"):
+    assert list(run.topics) == list(ref.topics) == list(TOPICS)
+    for topic in TOPICS:
         for f in FIELDS:
             np.testing.assert_array_equal(run[topic][f], ref[topic][f][keep])
 
 
-def test_an_intact_file_has_no_damage(tmp_path):
+@pytest.mark.parametrize("grouped", [False, True], ids=["channel per topic", "grouped"])
+def test_an_intact_file_has_no_damage(tmp_path, grouped):
     path = tmp_path / "run.mcap"
-    written(path)
+    written(path, grouped=grouped)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         run = read_mcap(path)

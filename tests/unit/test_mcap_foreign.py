@@ -211,14 +211,26 @@ def test_typescript_reader_and_protobufjs_read_a_run(tmp_path):
         assert proc.returncode == 0, proc.stderr
         got = json.loads(proc.stdout)
         assert got["header"]["library"] == ours.library
-        assert set(got["topics"]) == set(ours.topics)
-        for topic, info in got["topics"].items():
+        # one channel per kind of component; Foxglove's message paths /struts.<strut>.<field>
+        assert set(got["topics"]) == {"/airframe", "/stations", "/struts", "/wheels"}
+        paths = {}  # logical topic -> (channel, path prefix)
+        for channel, info in got["topics"].items():
             assert info["count"] == ours.times.size
             assert info["encoding"] == "protobuf" and info["schema_encoding"] == "protobuf"
-            assert info["schema"] == ours.schemas[topic]["name"]
             assert int(info["last_time_ns"]) == int(ours.times_ns[-1])
-            assert set(info["last"]) == set(ours[topic])  # Foxglove's field names: force_N, not forceN
-            for field, value in info["last"].items():
+            if channel in ("/airframe", "/stations"):
+                assert info["schema"] == ours.schemas[channel]["name"]
+                paths[channel] = (channel, "")
+            else:
+                assert info["schema"] == {"/struts": "taxi_sim.Struts", "/wheels": "taxi_sim.Wheels"}[channel]
+                for ident, topic in json.loads(info["metadata"]["topics"]):
+                    paths[topic] = (channel, ident + ".")
+        assert set(paths) == set(ours.topics)
+        assert paths["/strut/main-left"] == ("/struts", "main_left.")
+        for topic, (channel, prefix) in paths.items():
+            last = {k[len(prefix):]: v for k, v in got["topics"][channel]["last"].items() if k.startswith(prefix)}
+            assert set(last) == set(ours[topic])  # Foxglove's field names: force_N, not forceN
+            for field, value in last.items():
                 mine = ours[topic][field][-1]
                 if isinstance(value, str):
                     assert str(float(mine)) == {"NaN": "nan"}.get(value, value), (topic, field)

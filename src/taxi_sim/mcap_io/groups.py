@@ -84,10 +84,11 @@ def file_channels(topics: Mapping[str, Mapping[str, str]]) -> dict[str, list[str
                                  "fields; one channel holds components of the same fields")
             members.append(topic)
         else:
-            out[topic] = [topic]
+            out.setdefault(topic, []).append(topic)
     for channel, members in out.items():
-        if members != [channel] and channel in topics:
-            raise ValueError(f"topic {channel!r} has the name of the channel of the {members[0]!r} topics")
+        if channel in topics and members != [channel]:
+            other = next(m for m in members if m != channel)
+            raise ValueError(f"topic {channel!r} has the name of the channel of the {other!r} topics")
     return out
 
 
