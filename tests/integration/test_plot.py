@@ -334,7 +334,7 @@ def test_help_has_examples(capsys):
 
 
 # ---------------------------------------------------------------- the Foxglove layout
-PATH_RE = re.compile(r"^(/[A-Za-z0-9_/-]+)\.([A-Za-z0-9_]+)$")
+PATH_RE = re.compile(r"^(/[A-Za-z0-9_/-]+)\.([A-Za-z0-9_]+)(?:\.([A-Za-z0-9_]+))?$")
 
 
 def _layout_ids(node):
@@ -356,6 +356,24 @@ def transport_run(tmp_path_factory):
     return read_mcap(out)
 
 
+def _file_paths(path):
+    """Foxglove's message paths of a file, from its channels as the ``mcap`` package reads them:
+    ``/stations.pilot_accel_g``; ``/struts.<field>.<value>`` for a channel grouping components."""
+    from mcap.reader import make_reader
+
+    with open(path, "rb") as f:
+        channels = list(make_reader(f).get_summary().channels.values())
+    run = read_mcap(path)
+    out = {}
+    for c in channels:
+        if "topics" in c.metadata:
+            for ident, topic in json.loads(c.metadata["topics"]):
+                out.update({f"{c.topic}.{ident}.{f}": (topic, f) for f in run.topics[topic]})
+        else:
+            out.update({f"{c.topic}.{f}": (c.topic, f) for f in run.topics[c.topic]})
+    return out
+
+
 def test_foxglove_layout_is_a_layout_file():
     layout = json.loads(LAYOUT.read_text())
     assert {"configById", "globalVariables", "userNodes", "playbackConfig", "layout"} <= set(layout)
@@ -374,18 +392,17 @@ def test_foxglove_layout_paths_name_real_topics_and_fields(transport_run):
     layout = json.loads(LAYOUT.read_text())
     values = [p["value"] for cfg in layout["configById"].values() for p in cfg.get("paths", [])]
     assert len(values) >= 2 + 3 * 7 + 14
+    paths = _file_paths(transport_run.path)  # what the file's channels offer Foxglove
     for value in values:
-        m = PATH_RE.match(value)
-        assert m, f"not a topic.field message path: {value}"
-        topic, field = m.groups()
-        assert topic in transport_run.topics, f"{value}: no topic {topic}"
-        assert field in transport_run.topics[topic], f"{value}: topic {topic} has no field {field}"
+        assert PATH_RE.match(value), f"not a channel.field or channel.component.field message path: {value}"
+        assert value in paths, f"{value}: the file has no such message path"
     # what the panels are for
-    assert {"/stations.pilot_accel_g", "/stations.cg_accel_g", "/strut/nose.vertical_load_N",
-            "/strut/main-left-1.vertical_load_N", "/strut/nose.drag_load_N", "/strut/nose.stroke_m",
-            "/wheel/main-left-1-outer.in_contact"} <= set(values)
-    contact = [v for v in values if v.endswith(".in_contact")]
-    assert len(contact) == len([t for t in transport_run.topics if t.startswith("/wheel/")])
+    assert {"/stations.pilot_accel_g", "/stations.cg_accel_g", "/struts.nose.vertical_load_N",
+            "/struts.main_left_1.vertical_load_N", "/struts.nose.drag_load_N", "/struts.nose.stroke_m",
+            "/wheels.main_left_1_outer.in_contact"} <= set(values)
+    assert paths["/struts.main_left_1.vertical_load_N"] == ("/strut/main-left-1", "vertical_load_N")
+    contact = {paths[v][0] for v in values if v.endswith(".in_contact")}
+    assert contact == {t for t in transport_run.topics if t.startswith("/wheel/")}
 
 
 def test_plot_of_the_transport_names_its_struts(transport_run, tmp_path):

@@ -26,7 +26,7 @@ from collections.abc import Mapping
 from . import protobuf as pb
 from .columns import schema_names
 
-__all__ = ["MEMBERS_KEY", "GroupWriting", "file_channels", "identifiers", "members_of", "split"]
+__all__ = ["MEMBERS_KEY", "GroupWriting", "channel_of", "file_channels", "identifiers", "members_of", "split"]
 
 #: Channel metadata key of a grouped channel: JSON ``[[field, logical topic], ...]``.
 MEMBERS_KEY = "topics"
@@ -62,6 +62,14 @@ def identifiers(names) -> list[str]:
     return out
 
 
+def channel_of(topic: str) -> str:
+    """The file channel of a logical topic: ``/<kind>s`` for ``/<kind>/<name>``, else the topic itself."""
+    parts = topic.split("/")
+    if len(parts) == 3 and not parts[0] and parts[1] and parts[2]:
+        return f"/{parts[1]}s"
+    return topic
+
+
 def file_channels(topics: Mapping[str, Mapping[str, str]]) -> dict[str, list[str]]:
     """File channel -> the logical topics it holds, in order (a channel of one topic holds that topic).
 
@@ -75,9 +83,8 @@ def file_channels(topics: Mapping[str, Mapping[str, str]]) -> dict[str, list[str
     """
     out: dict[str, list[str]] = {}
     for topic, fields in topics.items():
-        parts = topic.split("/")
-        if len(parts) == 3 and not parts[0] and parts[1] and parts[2]:
-            channel = f"/{parts[1]}s"
+        channel = channel_of(topic)
+        if channel != topic:
             members = out.setdefault(channel, [])
             if members and list(topics[members[0]]) != list(fields):
                 raise ValueError(f"topics {members[0]!r} and {topic!r} are of one kind but have different "

@@ -249,12 +249,19 @@ def _shown(text: str) -> str:
 
 
 def markdown_table() -> str:
-    """The README / Foxglove topic table (Markdown): one row per topic with its fields, in table order."""
+    """The README / Foxglove topic table (Markdown): one row per topic with its file channel, Foxglove's
+    message path of its fields, and its fields, in table order."""
+    from ..mcap_io.groups import channel_of
+
     rows: dict = {}
     for sig in SIGNALS:
-        rows.setdefault(_shown(sig.topic), []).append(f"`{_shown(sig.name)}`")
-    lines = ["| topic | fields (SI; names carry the unit) |", "| --- | --- |"]
-    lines += [f"| `{topic}` | {', '.join(fields)} |" for topic, fields in rows.items()]
+        rows.setdefault(sig.topic, []).append(f"`{_shown(sig.name)}`")
+    lines = ["| topic (Python) | channel in the file | Foxglove message path | fields (SI; names carry the unit) |",
+             "| --- | --- | --- | --- |"]
+    for topic, fields in rows.items():
+        channel = channel_of(topic)  # a component's field is its name as an identifier (main-left -> main_left)
+        path = f"{topic}.<field>" if channel == topic else f"{channel}.<name>.<field>"
+        lines.append(f"| `{_shown(topic)}` | `{channel}` | `{_shown(path)}` | {', '.join(fields)} |")
     return "\n".join(lines)
 
 
