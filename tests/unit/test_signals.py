@@ -85,7 +85,7 @@ def test_expand_covers_every_component(run):
 
 def test_readme_topic_table_is_the_generated_one():
     text = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
-    start = text.index("| topic | fields (SI; names carry the unit) |")
+    start = text.index(markdown_table().splitlines()[0])
     end = start
     while end < len(text) and text[end].startswith("|"):
         end += 1
