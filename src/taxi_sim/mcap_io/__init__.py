@@ -7,7 +7,9 @@
   (a :class:`~taxi_sim.results.history.TimeHistory`);
 * :mod:`.decode` — one channel's messages -> columns (fixed layout with numpy,
   other protobuf and JSON message by message);
-* :mod:`.protobuf` — FileDescriptorSet schemas, fixed layouts, the wire format.
+* :mod:`.protobuf` — FileDescriptorSet schemas, fixed layouts, the wire format;
+* :mod:`.groups` — one channel per kind of component (``/struts`` holds every
+  ``/strut/<name>``), written and split back into the topics.
 
 The reader is imported only when used (a run needs the writer alone). The
 format and its figures are in docs/performance.md ("MCAP output").

@@ -1,7 +1,8 @@
 """Protobuf for the MCAP messages: schemas, fixed message layouts, and a wire-format decoder.
 
-taxi-sim messages are flat records of scalars (proto3). Each kind of topic gets
-one message type (``/strut/*`` -> ``taxi_sim.Strut``) whose schema is a
+taxi-sim messages are records of scalars (proto3), or of messages of scalars:
+a channel of one kind of component (``/struts``, :mod:`.groups`) has one field
+per component holding a ``taxi_sim.Strut``. Each schema is a
 ``google.protobuf.FileDescriptorSet`` built here by hand (the descriptor
 messages are themselves protobuf: ``descriptor.proto`` field numbers below).
 
@@ -17,7 +18,8 @@ boolean    bool         0 (varint)             1 (0 or 1)
 string     string       2 (length-delimited)   varint length + UTF-8
 ========== ============ ====================== =================
 
-A proto3 decoder accepts fields at their default value (0.0, false) being
+A nested message is its key, its length (a varint) and its own fixed layout,
+so it has a fixed length too. A proto3 decoder accepts fields at their default value (0.0, false) being
 present, so the fixed layout is ordinary protobuf; NaN and infinities are
 ordinary doubles. Topics with a string field have no fixed layout and are
 encoded message by message (slow, unused by the simulator).

@@ -7,8 +7,13 @@ the chunk, by walking its records) and decoded per channel:
 
 * protobuf messages in the writer's fixed layout (:mod:`.protobuf`): one
   ``np.frombuffer`` view per run of consecutive messages, no Python per message;
-* any other protobuf message of a flat proto3 type, and JSON messages (the
-  files of taxi-sim 0.1), message by message (slower, :mod:`.decode`).
+* any other protobuf message of a proto3 type of scalars and messages of
+  scalars, and JSON messages (the files of taxi-sim 0.1), message by message
+  (slower, :mod:`.decode`).
+
+A channel whose metadata ``topics`` lists its message's fields and their topics
+(:mod:`.groups`: ``/struts``) gives those topics (``/strut/nose``, ...); files of
+one channel per component (the previous format) give the same.
 
 A file without a footer (its writer was killed, or is still writing) is read
 up to its last complete record and has status ``'incomplete'``; all topics

@@ -16,7 +16,9 @@ File layout (MCAP spec, https://mcap.dev/spec):
 
 Messages are protobuf (:mod:`.protobuf`): one FileDescriptorSet schema per
 kind of topic (``/strut/nose`` and ``/strut/main-left-1`` share
-``taxi_sim.Strut``), every field written in a fixed layout, so that a batch of
+``taxi_sim.Strut``), or, for a group (:meth:`McapWriter.add_group`, how a run
+writes its struts and wheels), one channel ``/struts`` whose message holds each
+member topic's message as a field; every field written in a fixed layout, so that a batch of
 messages is one numpy structured array filled column by column; the records
 (opcode, length, channel, sequence, ``log_time`` = ``publish_time`` =
 simulated time in integer ns) are part of the same array. NaN is written as
