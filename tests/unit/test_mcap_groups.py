@@ -252,3 +252,32 @@ def test_add_group_refuses_members_it_cannot_lay_out(tmp_path):
         out.add_group("/struts", {"/strut/a": FIELDS})
         with pytest.raises(ValueError, match="columns for"):
             out.write_group("/struts", [0.0], {"/strut/b": {f: [0] for f in FIELDS}})
+
+
+def test_a_run_whose_wheel_names_give_one_identifier_keeps_both_wheels(tmp_path):
+    """``main-left-o`` and ``main_left_o`` on one aircraft: two fields of /wheels, two topics read back."""
+    from pathlib import Path
+
+    from taxi_sim import load_scenario, simulate
+    from taxi_sim.results.sinks import McapSink
+
+    data = Path(__file__).resolve().parents[1] / "data"
+    aircraft = (data / "tricycle.yaml").read_text().replace("  main-left-i:", "  main_left_o:")
+    (tmp_path / "tricycle.yaml").write_text(aircraft)
+    (tmp_path / "tire-c130.yaml").write_text((data / "tire-c130.yaml").read_text())
+    scenario = (data / "scenario-bump.yaml").read_text()
+    runway = re.search(r"^runway:\s*(\S+)", scenario, re.M).group(1)
+    (tmp_path / "s.yaml").write_text(scenario.replace(runway, str((data / runway).resolve())))
+    out = tmp_path / "run.mcap"
+    sc = load_scenario(tmp_path / "s.yaml").with_(duration=0.2, output_rate=100.0)
+    result = simulate(sc, sinks=[McapSink(out, full_precision=True)])
+    run = read_mcap(out)
+    with open(out, "rb") as f:
+        (wheels,) = [c for c in make_reader(f).get_summary().channels.values() if c.topic == "/wheels"]
+    pairs = dict((t, i) for i, t in json.loads(wheels.metadata["topics"]))
+    assert pairs["/wheel/main-left-o"] == "main_left_o" and pairs["/wheel/main_left_o"] == "main_left_o_2"
+    for topic in ("/wheel/main-left-o", "/wheel/main_left_o"):
+        for f, a in result[topic].items():
+            assert _same(run[topic][f], a), (topic, f)
+    # six wheels, the two names of one identifier among them: none merged, none lost
+    assert set(run.topics) == set(result.topics) and len([t for t in run.topics if t.startswith("/wheel/")]) == 6
