@@ -12,10 +12,13 @@ from typing import Any
 
 import numpy as np
 
+#: Field types accepted by :meth:`McapWriter.add_topic`.
+FIELD_TYPES = ("number", "integer", "boolean", "string")
 #: Package of every message type.
 SCHEMA_PACKAGE = "taxi_sim"
 
 _SEGMENT_CLEAN = re.compile(r"[^0-9A-Za-z]+")
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
 def time_ns(time_s: Any) -> int:
@@ -68,6 +71,21 @@ def schema_names(topic: str) -> tuple[str, str]:
         raise ValueError(f"topic {topic!r} has no name")
     return (f"{SCHEMA_PACKAGE}.{camel(segments[0])}",
             f"{SCHEMA_PACKAGE}." + "".join(camel(s) for s in segments))
+
+
+def check_fields(topic: str, fields: Mapping[str, str], descriptions, types) -> None:
+    """A topic's fields: identifiers, each of one of ``types``; descriptions only for those fields (else ValueError)."""
+    if not fields:
+        raise ValueError(f"topic {topic!r} needs at least one field")
+    for name, kind in fields.items():
+        if not isinstance(name, str) or not _IDENT.match(name):
+            raise ValueError(f"topic {topic!r}: field name {name!r} is not an identifier "
+                             "(letters, digits and '_', not starting with a digit)")
+        if kind not in types:
+            raise ValueError(f"topic {topic!r}, field {name!r}: type must be one of {types}, got {kind!r}")
+    unknown = set(descriptions or {}) - set(fields)
+    if unknown:
+        raise ValueError(f"topic {topic!r}: descriptions for unknown fields {sorted(unknown)}")
 
 
 def as_int(value: Any, where: str) -> int:

@@ -24,7 +24,7 @@ import re
 from collections.abc import Mapping
 
 from . import protobuf as pb
-from .columns import schema_names
+from .columns import FIELD_TYPES, check_fields, schema_names
 
 __all__ = ["MEMBERS_KEY", "GroupWriting", "channel_of", "file_channels", "identifiers", "members_of", "split"]
 
@@ -128,7 +128,7 @@ class GroupWriting:
         if topic in self._topics:
             raise ValueError(f"topic {topic!r} is already declared")
         first = list(members.values())[0]
-        self._check_fields(topic, first, descriptions)
+        check_fields(topic, first, descriptions, FIELD_TYPES)
         if "string" in first.values():
             raise ValueError(f"group {topic!r}: its members' fields must be numbers, integers or booleans "
                              "(a fixed layout), not strings")

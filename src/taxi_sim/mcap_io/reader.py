@@ -39,7 +39,7 @@ from ..errors import InputError
 from ..results.outpaths import note_input
 from ..results.history import TimeHistory
 from . import decode, groups
-from .summary import chunk_index, damage_note, read_status  # noqa: F401 - read_status re-exported
+from .summary import chunk_index, damage_note, message_counts, read_status  # noqa: F401 - read_status re-exported
 from .writer import MAGIC, RUN_STATUS
 
 __all__ = ["McapRun", "read_mcap", "read_status"]
@@ -185,7 +185,7 @@ class _Reader:
         self.header = ("", "")
         self.chunk_count = 0
         self.pending = None  # (chunk bytes, {channel: index bytes}) awaiting its message indexes
-        self.counts = _message_counts(data)
+        self.counts = message_counts(data)
         self.chunk_index = chunk_index(data)  # (offset, length, start_ns, end_ns) per chunk, from the summary
         self.chunk_at = {off: size for off, size, _, _ in self.chunk_index}
         self.damaged: list = []
@@ -492,29 +492,6 @@ class _Reader:
 
 #: Record opcodes a taxi-sim file's data section holds (a byte there that is none of them: a damaged header).
 _KNOWN_OP = {1: True, 3: True, 4: True, 5: True, 6: True, 7: True, 9: True, 12: True, 15: True, 2: True}
-
-
-def _message_counts(data) -> dict:
-    """Channel -> message count from the Statistics record of a finished file's summary (else empty)."""
-    n = len(data)
-    footer = n - len(MAGIC) - 29
-    try:
-        if footer < len(MAGIC) or data[n - len(MAGIC):] != MAGIC or data[footer] != _OP_FOOTER:
-            return {}
-        start, end = struct.unpack_from("<Q", data, footer + 9)[0], footer
-        pos = start
-        while len(MAGIC) <= pos < end:
-            op = data[pos]
-            length = int.from_bytes(data[pos + 1:pos + 9], "little")
-            if op == _OP_STATISTICS:
-                p = pos + 9 + 8 + 2 + 4 * 4 + 16
-                size = struct.unpack_from("<I", data, p)[0]
-                pairs = [struct.unpack_from("<HQ", data, q) for q in range(p + 4, p + 4 + size, 10)]
-                return {cid: min(count, n) for cid, count in pairs}
-            pos += 9 + length
-    except (struct.error, IndexError):
-        pass
-    return {}
 
 
 def _string(body, pos: int) -> tuple[str, int]:

@@ -6,6 +6,8 @@
 - :func:`chunk_index`: each chunk's offset, length and time span from the summary's Chunk Index
   records, which the reader uses to go on past a damaged chunk.
 - :func:`damage_note`: the one line that names the damaged chunks of a file.
+- :func:`message_counts`: each channel's message count from the Statistics record (the reader's
+  column sizes).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from ..errors import InputError
 from .writer import MAGIC, RUN_STATUS
 
 _OP_FOOTER, _OP_CHUNK_INDEX, _OP_METADATA, _OP_METADATA_INDEX, _OP_DATA_END = 2, 8, 12, 13, 15
+_OP_STATISTICS = 11
 
 
 def damage_note(damaged) -> str:
@@ -113,3 +116,26 @@ def chunk_index(data) -> list:
     except (struct.error, IndexError):
         return []
     return sorted(out)
+
+
+def message_counts(data) -> dict:
+    """Channel -> message count from the Statistics record of a finished file's summary (else empty)."""
+    n = len(data)
+    footer = n - len(MAGIC) - 29
+    try:
+        if footer < len(MAGIC) or data[n - len(MAGIC):] != MAGIC or data[footer] != _OP_FOOTER:
+            return {}
+        start, end = struct.unpack_from("<Q", data, footer + 9)[0], footer
+        pos = start
+        while len(MAGIC) <= pos < end:
+            op = data[pos]
+            length = int.from_bytes(data[pos + 1:pos + 9], "little")
+            if op == _OP_STATISTICS:
+                p = pos + 9 + 8 + 2 + 4 * 4 + 16
+                size = struct.unpack_from("<I", data, p)[0]
+                pairs = [struct.unpack_from("<HQ", data, q) for q in range(p + 4, p + 4 + size, 10)]
+                return {cid: min(count, n) for cid, count in pairs}
+            pos += 9 + length
+    except (struct.error, IndexError):
+        pass
+    return {}

@@ -33,7 +33,6 @@ recovers; only the chunk in progress is lost. Nothing is fsync'ed.
 from __future__ import annotations
 
 import os
-import re
 import struct
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -48,13 +47,11 @@ from .. import __version__
 from ..results.outpaths import open_new, replace_into_place
 from . import protobuf as pb
 from .chunks import MAGIC, ChunkBuilder, summary
-from .columns import as_int, as_text, column, schema_names, time_ns
+from .columns import FIELD_TYPES, as_int, as_text, check_fields, column, schema_names, time_ns
 from .groups import GroupWriting
 
 __all__ = ["FIELD_TYPES", "MAGIC", "RUN_STATUS", "McapWriter", "as_text"]
 
-#: Field types accepted by :meth:`McapWriter.add_topic`.
-FIELD_TYPES = ("number", "integer", "boolean", "string")
 #: Name of the metadata record written by :meth:`McapWriter.finish`.
 RUN_STATUS = "run_status"
 #: Message encoding and schema encoding of every channel.
@@ -66,7 +63,6 @@ ZSTD_LEVEL = 2
 #: ``chunk_size``: a short run, or one stopped early (a full disk, a kill), keeps its first data in small chunks.
 FIRST_CHUNK_SIZE = 256 * 1024
 
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _HEADER = 31  # Message record: opcode 1, length 8, channel 2, sequence 4, log time 8, publish time 8
 _RECORD_DTYPE = [("h_op", "u1"), ("h_len", "<u8"), ("h_ch", "<u2"), ("h_seq", "<u4"),
                  ("h_log", "<u8"), ("h_pub", "<u8")]
@@ -217,28 +213,13 @@ class McapWriter(GroupWriting):
             raise ValueError(f"topic must be a non-empty string, got {topic!r}")
         if topic in self._topics:
             raise ValueError(f"topic {topic!r} is already declared")
-        self._check_fields(topic, fields, descriptions)
+        check_fields(topic, fields, descriptions, FIELD_TYPES)
         descriptions = {k: str(v) for k, v in (descriptions or {}).items()}
         short, long = schema_names(topic)
         schema_id = self._schema_id(dict(fields), descriptions, short, long)
         names = tuple(fields)
         self._declare(topic, schema_id, {"title": str(title)} if title else {}, names,
                       tuple(fields[n] for n in names), tuple((n, pb.PROTO_TYPE[fields[n]]) for n in names))
-
-    @staticmethod
-    def _check_fields(topic: str, fields: Mapping[str, str], descriptions) -> None:
-        if not fields:
-            raise ValueError(f"topic {topic!r} needs at least one field")
-        for name, kind in fields.items():
-            if not isinstance(name, str) or not _IDENT.match(name):
-                raise ValueError(f"topic {topic!r}: field name {name!r} is not an identifier "
-                                 "(letters, digits and '_', not starting with a digit)")
-            if kind not in FIELD_TYPES:
-                raise ValueError(f"topic {topic!r}, field {name!r}: type must be one of "
-                                 f"{FIELD_TYPES}, got {kind!r}")
-        unknown = set(descriptions or {}) - set(fields)
-        if unknown:
-            raise ValueError(f"topic {topic!r}: descriptions for unknown fields {sorted(unknown)}")
 
     def _declare(self, topic: str, schema_id: int, metadata: dict, names: tuple, types: tuple,
                  spec_fields: tuple) -> None:
