@@ -249,6 +249,8 @@ def test_add_group_refuses_members_it_cannot_lay_out(tmp_path):
             out.add_group("/struts", {"/strut/a": FIELDS, "/strut/b": {"x": "number"}})
         with pytest.raises(ValueError, match="not strings"):
             out.add_group("/tags", {"/tag/a": {"s": "string"}})
+        with pytest.raises(ValueError, match="would have its members' name"):
+            out.add_group("/strut", {"/strut/a": FIELDS})
         out.add_group("/struts", {"/strut/a": FIELDS})
         with pytest.raises(ValueError, match="columns for"):
             out.write_group("/struts", [0.0], {"/strut/b": {f: [0] for f in FIELDS}})

@@ -138,9 +138,11 @@ class GroupWriting:
         idents = identifiers([m.rstrip("/").rpartition("/")[2] for m in members])
         member_type = schema_names(next(iter(members)))[0]
         short, long = schema_names(topic)
+        if member_type in (short, long):
+            raise ValueError(f"group {topic!r}: its message type would have its members' name {member_type!r}")
         nested = ((member_type, dict(first), {k: str(v) for k, v in (descriptions or {}).items()}),)
         schema_id = self._schema_id({i: "." + member_type for i in idents},
-                                    {i: f"{m}" for i, m in zip(idents, members)}, short, long, nested)
+                                    dict(zip(idents, members)), short, long, nested)
         metadata = {"title": str(title)} if title else {}
         metadata[MEMBERS_KEY] = json.dumps([[i, m] for i, m in zip(idents, members)])
         names = tuple(f"{i}.{f}" for i in idents for f in first)
