@@ -7,8 +7,13 @@ the chunk, by walking its records) and decoded per channel:
 
 * protobuf messages in the writer's fixed layout (:mod:`.protobuf`): one
   ``np.frombuffer`` view per run of consecutive messages, no Python per message;
-* any other protobuf message of a flat proto3 type, and JSON messages (the
-  files of taxi-sim 0.1), message by message (slower, :mod:`.decode`).
+* any other protobuf message of a proto3 type of scalars and messages of
+  scalars, and JSON messages (the files of taxi-sim 0.1), message by message
+  (slower, :mod:`.decode`).
+
+A channel whose metadata ``topics`` lists its message's fields and their topics
+(:mod:`.groups`: ``/struts``) gives those topics (``/strut/nose``, ...); files of
+one channel per component (the previous format) give the same.
 
 A file without a footer (its writer was killed, or is still writing) is read
 up to its last complete record and has status ``'incomplete'``; all topics
@@ -33,8 +38,8 @@ import numpy as np
 from ..errors import InputError
 from ..results.outpaths import note_input
 from ..results.history import TimeHistory
-from . import decode
-from .summary import chunk_index, damage_note, read_status  # noqa: F401 - read_status re-exported
+from . import decode, groups
+from .summary import chunk_index, damage_note, message_counts, read_status  # noqa: F401 - read_status re-exported
 from .writer import MAGIC, RUN_STATUS
 
 __all__ = ["McapRun", "read_mcap", "read_status"]
@@ -173,13 +178,14 @@ class _Reader:
         self.view = memoryview(data)
         self.schemas: dict[int, tuple[str, str, bytes]] = {}
         self.decoders: dict[int, decode.ChannelDecoder] = {}
+        self.channel_metadata: dict[int, dict] = {}
         self.metadata: dict[str, dict] = {}
         self.attachments: dict[str, bytes] = {}
         self.media_types: dict[str, str] = {}
         self.header = ("", "")
         self.chunk_count = 0
         self.pending = None  # (chunk bytes, {channel: index bytes}) awaiting its message indexes
-        self.counts = _message_counts(data)
+        self.counts = message_counts(data)
         self.chunk_index = chunk_index(data)  # (offset, length, start_ns, end_ns) per chunk, from the summary
         self.chunk_at = {off: size for off, size, _, _ in self.chunk_index}
         self.damaged: list = []
@@ -301,8 +307,9 @@ class _Reader:
         elif op == _OP_CHANNEL:
             cid, sid = struct.unpack_from("<HH", body, 0)
             topic, p = _string(body, 4)
-            encoding, _ = _string(body, p)
+            encoding, p = _string(body, p)
             if cid not in self.decoders:
+                self.channel_metadata[cid] = _string_map(body, p)
                 schema = self.schemas.get(sid) if sid else None
                 try:
                     self.decoders[cid] = decode.ChannelDecoder(topic, encoding, schema,
@@ -429,17 +436,18 @@ class _Reader:
     # ------------------------------------------------------------------ result
     def _result(self, complete: bool, pos: int, stop: str | None) -> McapRun:
         profile, library = self.header
-        by_topic: dict[str, list] = {}
+        by_topic: dict[str, list] = {}  # logical topic -> [(ns, columns, schema)] from its channels
         for cid, dec in self.decoders.items():
-            by_topic.setdefault(dec.topic, []).append(dec)
+            for topic, part in self._topics_of(cid, dec):
+                by_topic.setdefault(topic, []).append(part)
         topics, times, schemas = {}, {}, {}
-        for topic, decs in by_topic.items():
+        for topic, parts in by_topic.items():
             try:
-                ns, cols = decode.merge([d.result() for d in decs])
+                ns, cols = decode.merge([(ns, cols) for ns, cols, _ in parts])
             except decode.Unreadable as err:
                 raise InputError(f"topic {topic!r}: {err}", file=self.path) from None
             topics[topic], times[topic] = cols, ns
-            schemas[topic] = decs[0].describe()
+            schemas[topic] = parts[0][2]
         if self.damaged and times:  # a lost chunk holds part of some topics: keep the times every topic has
             shared = None
             for t in times.values():
@@ -474,31 +482,16 @@ class _Reader:
                        profile=profile, chunk_count=self.chunk_count, damaged=self.damaged)
 
 
+    def _topics_of(self, cid: int, dec: decode.ChannelDecoder) -> list:
+        """(logical topic, (ns, columns, schema)) of a channel: itself, or the topics its message groups."""
+        try:
+            return groups.split(dec, self.channel_metadata.get(cid, {}))
+        except ValueError as err:
+            raise InputError(f"topic {dec.topic!r}: {err}", file=self.path) from None
+
+
 #: Record opcodes a taxi-sim file's data section holds (a byte there that is none of them: a damaged header).
 _KNOWN_OP = {1: True, 3: True, 4: True, 5: True, 6: True, 7: True, 9: True, 12: True, 15: True, 2: True}
-
-
-def _message_counts(data) -> dict:
-    """Channel -> message count from the Statistics record of a finished file's summary (else empty)."""
-    n = len(data)
-    footer = n - len(MAGIC) - 29
-    try:
-        if footer < len(MAGIC) or data[n - len(MAGIC):] != MAGIC or data[footer] != _OP_FOOTER:
-            return {}
-        start, end = struct.unpack_from("<Q", data, footer + 9)[0], footer
-        pos = start
-        while len(MAGIC) <= pos < end:
-            op = data[pos]
-            length = int.from_bytes(data[pos + 1:pos + 9], "little")
-            if op == _OP_STATISTICS:
-                p = pos + 9 + 8 + 2 + 4 * 4 + 16
-                size = struct.unpack_from("<I", data, p)[0]
-                pairs = [struct.unpack_from("<HQ", data, q) for q in range(p + 4, p + 4 + size, 10)]
-                return {cid: min(count, n) for cid, count in pairs}
-            pos += 9 + length
-    except (struct.error, IndexError):
-        pass
-    return {}
 
 
 def _string(body, pos: int) -> tuple[str, int]:

@@ -16,7 +16,9 @@ File layout (MCAP spec, https://mcap.dev/spec):
 
 Messages are protobuf (:mod:`.protobuf`): one FileDescriptorSet schema per
 kind of topic (``/strut/nose`` and ``/strut/main-left-1`` share
-``taxi_sim.Strut``), every field written in a fixed layout, so that a batch of
+``taxi_sim.Strut``), or, for a group (:meth:`McapWriter.add_group`, how a run
+writes its struts and wheels), one channel ``/struts`` whose message holds each
+member topic's message as a field; every field written in a fixed layout, so that a batch of
 messages is one numpy structured array filled column by column; the records
 (opcode, length, channel, sequence, ``log_time`` = ``publish_time`` =
 simulated time in integer ns) are part of the same array. NaN is written as
@@ -31,7 +33,6 @@ recovers; only the chunk in progress is lost. Nothing is fsync'ed.
 from __future__ import annotations
 
 import os
-import re
 import struct
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -46,12 +47,11 @@ from .. import __version__
 from ..results.outpaths import open_new, replace_into_place
 from . import protobuf as pb
 from .chunks import MAGIC, ChunkBuilder, summary
-from .columns import as_int, as_text, column, schema_names, time_ns
+from .columns import FIELD_TYPES, as_int, as_text, check_fields, column, schema_names, time_ns
+from .groups import GroupWriting
 
 __all__ = ["FIELD_TYPES", "MAGIC", "RUN_STATUS", "McapWriter", "as_text"]
 
-#: Field types accepted by :meth:`McapWriter.add_topic`.
-FIELD_TYPES = ("number", "integer", "boolean", "string")
 #: Name of the metadata record written by :meth:`McapWriter.finish`.
 RUN_STATUS = "run_status"
 #: Message encoding and schema encoding of every channel.
@@ -63,7 +63,6 @@ ZSTD_LEVEL = 2
 #: ``chunk_size``: a short run, or one stopped early (a full disk, a kill), keeps its first data in small chunks.
 FIRST_CHUNK_SIZE = 256 * 1024
 
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _HEADER = 31  # Message record: opcode 1, length 8, channel 2, sequence 4, log time 8, publish time 8
 _RECORD_DTYPE = [("h_op", "u1"), ("h_len", "<u8"), ("h_ch", "<u2"), ("h_seq", "<u4"),
                  ("h_log", "<u8"), ("h_pub", "<u8")]
@@ -83,8 +82,11 @@ class _Topic:
     sequence: int = 0
 
 
-class McapWriter:
+class McapWriter(GroupWriting):
     """Streaming MCAP sink: zstd chunks of protobuf messages, one schema per kind of topic.
+
+    :meth:`add_group` declares a channel holding several topics as fields of
+    one message (:mod:`.groups`: one channel per kind of component).
 
     Parameters
     ----------
@@ -127,6 +129,7 @@ class McapWriter:
         self.message_count = 0
         self.status: str | None = None
         self._topics: dict[str, _Topic] = {}
+        self._groups: dict[str, tuple] = {}
         self._schemas: dict[str, tuple[int, bytes]] = {}
         self._schema_records: list[Schema] = []
         self._channels: list[Channel] = []
@@ -210,30 +213,29 @@ class McapWriter:
             raise ValueError(f"topic must be a non-empty string, got {topic!r}")
         if topic in self._topics:
             raise ValueError(f"topic {topic!r} is already declared")
-        if not fields:
-            raise ValueError(f"topic {topic!r} needs at least one field")
-        for name, kind in fields.items():
-            if not isinstance(name, str) or not _IDENT.match(name):
-                raise ValueError(f"topic {topic!r}: field name {name!r} is not an identifier "
-                                 "(letters, digits and '_', not starting with a digit)")
-            if kind not in FIELD_TYPES:
-                raise ValueError(f"topic {topic!r}, field {name!r}: type must be one of "
-                                 f"{FIELD_TYPES}, got {kind!r}")
+        check_fields(topic, fields, descriptions, FIELD_TYPES)
         descriptions = {k: str(v) for k, v in (descriptions or {}).items()}
-        unknown = set(descriptions) - set(fields)
-        if unknown:
-            raise ValueError(f"topic {topic!r}: descriptions for unknown fields {sorted(unknown)}")
         short, long = schema_names(topic)
         schema_id = self._schema_id(dict(fields), descriptions, short, long)
+        names = tuple(fields)
+        self._declare(topic, schema_id, {"title": str(title)} if title else {}, names,
+                      tuple(fields[n] for n in names), tuple((n, pb.PROTO_TYPE[fields[n]]) for n in names))
+
+    def _declare(self, topic: str, schema_id: int, metadata: dict, names: tuple, types: tuple,
+                 spec_fields: tuple) -> None:
+        """Write the Channel record of a topic and keep its record layout.
+
+        ``names``, ``types``: its columns (a nested message's as ``field.sub``) and their JSON
+        types, in layout order; ``spec_fields``: the :func:`.protobuf.layout` argument.
+        """
         channel = Channel(id=len(self._channels) + 1, topic=topic, message_encoding=ENCODING,
-                          metadata={"title": str(title)} if title else {}, schema_id=schema_id)
+                          metadata=metadata, schema_id=schema_id)
         b = RecordBuilder()
         channel.write(b)
         self._write(b.end())
         self._channels.append(channel)
-        names = tuple(fields)
-        spec = _Topic(channel.id, names, tuple(fields[n] for n in names), frozenset(names))
-        lay = pb.layout([(n, pb.PROTO_TYPE[fields[n]]) for n in names])
+        spec = _Topic(channel.id, names, types, frozenset(names))
+        lay = pb.layout(spec_fields)
         if lay is not None:
             spec.size = _HEADER + lay.size
             template = bytearray(struct.pack("<BQHIQQ", Opcode.MESSAGE, spec.size - 9, channel.id,
@@ -247,11 +249,11 @@ class McapWriter:
         self._topics[topic] = spec
         self._channel_counts[channel.id] = 0
 
-    def _schema_id(self, fields, descriptions, short: str, long: str) -> int:
+    def _schema_id(self, fields, descriptions, short: str, long: str, nested: tuple = ()) -> int:
         candidates, suffix = [short, long], 2
         while True:
             for name in candidates:
-                data = pb.descriptor_set(name, fields, descriptions)
+                data = pb.descriptor_set(name, fields, descriptions, nested)
                 known = self._schemas.get(name)
                 if known is None:
                     schema = Schema(id=len(self._schema_records) + 1, name=name, encoding=ENCODING,
