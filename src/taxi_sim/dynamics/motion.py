@@ -23,6 +23,7 @@ Scenario key ``motion:`` (docs/scenario-format.md, "Speed profiles"; keys in
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,6 +60,14 @@ class Motion:
         return tuple(np.ascontiguousarray(q, dtype=float) for q in (self.t, self.x0, self.v0, self.a))
 
     def _seg(self, t):
+        if isinstance(t, (float, int, np.floating, np.integer)):  # one time: no array round trip
+            t = float(t)
+            starts = self.__dict__.get("_starts")
+            if starts is None:  # the segment starts as a list, once (the dataclass is frozen)
+                starts = self.t.tolist()
+                object.__setattr__(self, "_starts", starts)
+            k = min(max(bisect.bisect_right(starts, t) - 1, 0), len(starts) - 1)
+            return t, k, t - self.t[k]
         t = np.asarray(t, dtype=float)
         k = np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, len(self.t) - 1)
         return t, k, t - self.t[k]

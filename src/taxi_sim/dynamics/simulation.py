@@ -63,13 +63,20 @@ class Events:
         self.items = []
 
     def update(self, t, out):
-        for j, w in enumerate(self.model.wheel_names):
-            o = out[f"/wheel/{w}"]
-            bottoming = self.model.aircraft.wheels[j].tire.bottoming_deflection
-            for what, mask in (("wheel hop", ~o["in_contact"]), ("tire bottoming", o["deflection_m"] > bottoming)):
-                if (w, what) not in self.seen and mask.any():
+        if len(self.seen) == 2 * len(self.model.wheel_names) or not len(t):
+            return
+        names = self.model.wheel_names
+        contact = np.array([out[f"/wheel/{w}"]["in_contact"] for w in names])          # (nw, B)
+        deflection = np.array([out[f"/wheel/{w}"]["deflection_m"] for w in names])
+        bottoming = np.array([wh.tire.bottoming_deflection for wh in self.model.aircraft.wheels])
+        masks = (("wheel hop", ~contact), ("tire bottoming", deflection > bottoming[:, None]))
+        hit = masks[0][1].any(axis=1) | masks[1][1].any(axis=1)
+        for j in np.flatnonzero(hit):  # per wheel, hop before bottoming: the order of the one-by-one search
+            w = names[j]
+            for what, mask in masks:
+                if (w, what) not in self.seen and mask[j].any():
                     self.seen.add((w, what))
-                    self.items.append((float(t[np.argmax(mask)]), w, what))
+                    self.items.append((float(t[np.argmax(mask[j])]), w, what))
 
 
 def step_bound(model: AircraftModel, trim_: Trim, duration: float) -> tuple[float, float]:
@@ -363,19 +370,22 @@ def _check_faults(model, ts, out):
 def _first_fault(model, ts, out):
     """The earliest fault of a batch of outputs: (its sample index, the SimulationError), or None."""
     faults = []  # (sample index, message, component)
-    for i, s in enumerate(model.strut_names):
-        stroke = out[f"/strut/{s}"]["stroke_m"]
-        limit = model.strut.stroke[i] * (1 + STROKE_OVERTRAVEL)
-        if stroke.max() > limit:
-            k = int(np.argmax(stroke > limit))
-            faults.append((k, f"strut bottomed through its stop (stroke {stroke[k]:.3f} m, full stroke "
-                              f"{model.strut.stroke[i]:.3f} m)", f"strut {s}"))
+    if not len(ts):
+        return None
+    strokes = np.array([out[f"/strut/{s}"]["stroke_m"] for s in model.strut_names])     # (ns, B)
+    limits = model.strut.stroke * (1 + STROKE_OVERTRAVEL)
+    for i in np.flatnonzero(strokes.max(axis=1) > limits):
+        stroke, limit = strokes[i], limits[i]
+        k = int(np.argmax(stroke > limit))
+        faults.append((k, f"strut bottomed through its stop (stroke {stroke[k]:.3f} m, full stroke "
+                          f"{model.strut.stroke[i]:.3f} m)", f"strut {model.strut_names[i]}"))
     above = out["_surface_above_axle"]
-    for j, w in enumerate(model.wheel_names):
-        o = out[f"/wheel/{w}"]
-        tire = model.aircraft.wheels[j].tire
-        d = o["deflection_m"]
-        limit = tire.bottomed_deflection + 0.5 * (tire.outside_radius - tire.bottomed_deflection)
+    d_all = np.array([out[f"/wheel/{w}"]["deflection_m"] for w in model.wheel_names])   # (nw, B)
+    tires = [wh.tire for wh in model.aircraft.wheels]
+    rim = np.array([t.bottomed_deflection + 0.5 * (t.outside_radius - t.bottomed_deflection) for t in tires])
+    suspect = (d_all.max(axis=1) > rim) | above.any(axis=0) | (d_all.min(axis=1) < -WHEEL_FAR_OFF)
+    for j in np.flatnonzero(suspect):  # per wheel in order, as the fault list was built one by one
+        w, d, limit = model.wheel_names[j], d_all[j], rim[j]
         if d.max() > limit or above[:, j].any():
             k = int(np.argmax((d > limit) | above[:, j]))
             faults.append((k, f"tire deflection {d[k]:.3f} m beyond its physical limit {limit:.3f} m "

@@ -91,16 +91,15 @@ def trim(model, t: float = 0.0, friction_limit: bool = True) -> Trim:
     P = P._replace(gear=P.gear._replace(stiction=False))
     if not friction_limit:  # the brakes' friction unlimited (L3): what the start needs, for the check
         P = P._replace(roll=P.roll._replace(friction=np.inf))
-    tt = np.array([t])
+    def residuals(X):  # the scaled accelerations at positions X (k, n), zero velocities: one compiled call
+        states = np.zeros((len(X), 2 * n))
+        states[:, :n] = X
+        return evaluate(P, np.full(len(X), float(t)), states)[0] / scale
+
+    x = _newton(residuals, guess)
     state = np.zeros((1, 2 * n))
-
-    def residual(p):
-        state[0, :n] = p
-        return evaluate(P, tt, state)[0][0] / scale
-
-    x = _newton(residual, guess)
     state[0, :n] = x
-    acc, w, s = evaluate(P, tt, state)
+    acc, w, s = evaluate(P, np.array([t], dtype=float), state)
     acc, w, s = acc[0], w[0], s[0]
     res = float(np.abs(acc).max())
     if not np.all(np.isfinite(x)) or res > 1e-6:
@@ -121,24 +120,24 @@ def trim(model, t: float = 0.0, friction_limit: bool = True) -> Trim:
 TRIM_ITERATIONS, TRIM_XTOL = 60, 1e-13
 
 
-def _newton(residual, x0):
-    """A root of ``residual`` near x0: Newton's method, forward-difference Jacobian, step halving.
+def _newton(residuals, x0):
+    """A root near x0: Newton's method, forward-difference Jacobian, step halving.
 
-    Returns the last iterate (the caller checks the residual).
+    ``residuals(X)`` gives the residual at each row of X (k, n); the
+    Jacobian's n displaced points go in one call.  Returns the last iterate
+    (the caller checks the residual).
     """
     x = np.array(x0, dtype=float)
-    r = residual(x)
+    r = residuals(x[None])[0]
     norm = float(np.abs(r).max())
     n = x.size
     for _ in range(TRIM_ITERATIONS):
         if not np.isfinite(norm) or norm == 0.0:
             break
-        J = np.empty((n, n))
-        for j in range(n):
-            dx = 1.5e-8 * max(abs(x[j]), 1e-3)
-            xp = x.copy()
-            xp[j] += dx
-            J[:, j] = (residual(xp) - r) / dx
+        dx = 1.5e-8 * np.maximum(np.abs(x), 1e-3)
+        X = np.tile(x, (n, 1))
+        X[np.arange(n), np.arange(n)] += dx
+        J = ((residuals(X) - r) / dx[:, None]).T  # column j: the displacement of x_j
         try:
             step = np.linalg.solve(J, -r)
         except np.linalg.LinAlgError:
@@ -146,7 +145,7 @@ def _newton(residual, x0):
         lam = 1.0
         while True:  # halve the step until the residual falls (or the step is negligible)
             xn = x + lam * step
-            rn = residual(xn)
+            rn = residuals(xn[None])[0]
             nn = float(np.abs(rn).max())
             if nn < norm or lam < 1e-4:
                 break

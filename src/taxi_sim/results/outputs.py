@@ -16,26 +16,31 @@ from .signals import SIGNALS, expand, ident
 
 
 class Batch:
-    """What the signal getters read for B sample states.
+    """What the signal getters read for B sample states, component-major: each signal is a contiguous row.
 
-    Attributes: t, pos, vel, rel (positions - trim), acc, wheel (B, rows, nw),
-    strut (B, rows, ns), x_nose, speed, station_g, rigid_g (B, n_stations),
-    n_air, piston_area, full_stroke.
+    Attributes: t, pos, vel, rel (positions - trim), each (n, B); acc (B, n) as
+    evaluated; wheel (rows, nw, B), strut (rows, ns, B); x_nose, speed (B,);
+    station_g, rigid_g (n_stations, B); n_air, piston_area, full_stroke.  A
+    getter's row (``b.wheel[row, i]``) is a view, so a batch's fields are not
+    copied one by one.
     """
 
     def __init__(self, model, trim_position, t, Y, acc, wheel, strut):
         n = model.n
-        self.t, self.pos, self.vel = t, Y[:, :n], Y[:, n:]
-        self.rel = self.pos - trim_position
-        self.acc, self.wheel, self.strut = acc, wheel, strut
+        YT = np.ascontiguousarray(Y.T)
+        self.t, self.pos, self.vel = t, YT[:n], YT[n:]
+        self.rel = self.pos - trim_position[:, None]
+        self.acc = acc
+        self.wheel = np.ascontiguousarray(wheel.transpose(1, 2, 0))
+        self.strut = np.ascontiguousarray(strut.transpose(1, 2, 0))
         self.n_air = model.n_air
         self.x_nose = model.motion.x(t)
         self.speed = model.motion.speed(t)
         S = model.S
         rigid = acc[:, :3] @ S[:, :3].T
         elastic = acc[:, 3:model.n_air] @ S[:, 3:].T
-        self.rigid_g = rigid / model.G0
-        self.station_g = (rigid + elastic) / model.G0       # Eq. A10
+        self.rigid_g = np.ascontiguousarray((rigid / model.G0).T)
+        self.station_g = np.ascontiguousarray(((rigid + elastic) / model.G0).T)       # Eq. A10
         self.piston_area = model.strut.piston_area
         self.full_stroke = model.strut.stroke
 

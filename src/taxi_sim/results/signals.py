@@ -52,48 +52,48 @@ class Signal:
 
 
 def _wheel(row):
-    return lambda b, i: b.wheel[:, row, i]
+    return lambda b, i: b.wheel[row, i]
 
 
 def _strut(row):
-    return lambda b, i: b.strut[:, row, i]
+    return lambda b, i: b.strut[row, i]
 
 
 S = Signal
 SIGNALS = (
     # -- airframe (Eq. A1) --------------------------------------------------------------------
     S("/airframe", "heave_m", "number", "m", "CG vertical displacement from trim, up positive", "state Z - trim",
-      lambda b, i: b.rel[:, 0]),
+      lambda b, i: b.rel[0]),
     S("/airframe", "pitch_rad", "number", "rad", "pitch from trim, nose up positive", "state theta - trim",
-      lambda b, i: b.rel[:, 1]),
+      lambda b, i: b.rel[1]),
     S("/airframe", "roll_rad", "number", "rad", "roll from trim, left wing up positive", "state phi - trim",
-      lambda b, i: b.rel[:, 2]),
+      lambda b, i: b.rel[2]),
     S("/airframe", "heave_rate_mps", "number", "m/s", "CG vertical velocity, up positive", "state dZ/dt",
-      lambda b, i: b.vel[:, 0]),
+      lambda b, i: b.vel[0]),
     S("/airframe", "pitch_rate_radps", "number", "rad/s", "pitch rate, nose up positive", "state dtheta/dt",
-      lambda b, i: b.vel[:, 1]),
+      lambda b, i: b.vel[1]),
     S("/airframe", "roll_rate_radps", "number", "rad/s", "roll rate, left wing up positive", "state dphi/dt",
-      lambda b, i: b.vel[:, 2]),
+      lambda b, i: b.vel[2]),
     S("/airframe", "cg_height_m", "number", "m", "CG height above the runway datum", "state Z",
-      lambda b, i: b.pos[:, 0]),
+      lambda b, i: b.pos[0]),
     S("/airframe", "nose_gear_x_m", "number", "m", "runway x of the nose-gear axle", "motion x(t) (Eq. M1)",
       lambda b, i: b.x_nose),
     S("/airframe", "speed_mps", "number", "m/s", "forward speed", "motion V(t) (Eq. M1)",
       lambda b, i: b.speed),
     S("/airframe", "q_{mode}", "number", "1", "modal coordinate of the mode", "state q_k",
-      lambda b, i: b.pos[:, 3 + i]),
+      lambda b, i: b.pos[3 + i]),
     S("/airframe", "q_{mode}_rate", "number", "1/s", "modal velocity of the mode", "state dq_k/dt",
-      lambda b, i: b.vel[:, 3 + i]),
+      lambda b, i: b.vel[3 + i]),
     # -- stations (Eq. A10) -------------------------------------------------------------------
     S("/stations", "{station}_accel_g", "number", "g", "incremental vertical acceleration, + = up",
-      "airframe accelerations x station shapes (A10) / g0", lambda b, i: b.station_g[:, i],
+      "airframe accelerations x station shapes (A10) / g0", lambda b, i: b.station_g[i],
       peaks={"accel_g": "abs"}, quantity="station_accel_g"),
     S("/stations", "{station}_rigid_accel_g", "number", "g",
       "rigid-body part (heave, pitch, roll) of the acceleration, + = up", "A10, rigid terms / g0",
-      lambda b, i: b.rigid_g[:, i]),
+      lambda b, i: b.rigid_g[i]),
     S("/stations", "{station}_elastic_accel_g", "number", "g",
       "elastic part (sum of the modes) of the acceleration, + = up", "A10, modal terms / g0",
-      lambda b, i: b.station_g[:, i] - b.rigid_g[:, i]),
+      lambda b, i: b.station_g[i] - b.rigid_g[i]),
     # -- struts (Eqs. A2, A3, S1-S4) ------------------------------------------------------------
     S("/strut/{strut}", "stroke_m", "number", "m", "strut stroke, compression positive (0 = fully extended)",
       "A2", _strut(kf.R_STROKE), peaks={"max_stroke_m": "max", "min_stroke_m": "min"}, quantity="strut_stroke_m"),
@@ -109,9 +109,9 @@ SIGNALS = (
     S("/strut/{strut}", "stop_force_N", "number", "N", "top-out and bottoming stop force", "strut law S4",
       _strut(kf.R_STOP)),
     S("/strut/{strut}", "air_pressure_Pa", "number", "Pa", "air-spring gauge pressure", "air force / piston area",
-      lambda b, i: b.strut[:, kf.R_AIR, i] / b.piston_area[i]),
+      lambda b, i: b.strut[kf.R_AIR, i] / b.piston_area[i]),
     S("/strut/{strut}", "axle_z_m", "number", "m", "axle height above the runway datum", "state z_u",
-      lambda b, i: b.pos[:, b.n_air + i]),
+      lambda b, i: b.pos[b.n_air + i]),
     S("/strut/{strut}", "vertical_load_N", "number", "N", "sum of the strut's tire vertical loads, up positive",
       "tire kernel, summed per strut (A4)", _strut(kf.R_TIRE_VERTICAL),
       peaks={"max_vertical_N": "max", "min_vertical_N": "min"}, quantity="strut_vertical_N"),
@@ -121,9 +121,9 @@ SIGNALS = (
       _strut(kf.R_TIRE_DRAG), peaks={"max_abs_drag_N": "abs"},
       quantity="strut_drag_N"),
     S("/strut/{strut}", "bottomed", "boolean", "", "stroke beyond the full stroke (on the bottoming stop)",
-      "stroke > full stroke", lambda b, i: b.strut[:, kf.R_STROKE, i] > b.full_stroke[i]),
+      "stroke > full stroke", lambda b, i: b.strut[kf.R_STROKE, i] > b.full_stroke[i]),
     S("/strut/{strut}", "topped_out", "boolean", "", "stroke below 0 (on the top-out stop)", "stroke < 0",
-      lambda b, i: b.strut[:, kf.R_STROKE, i] < 0.0),
+      lambda b, i: b.strut[kf.R_STROKE, i] < 0.0),
     # -- wheels (the paper's tire model, Eqs. 1-29) ---------------------------------------------
     S("/wheel/{wheel}", "x_m", "number", "m", "runway x of the axle", "x(t) + wheel offset",
       _wheel(kf.R_WHEEL_X)),
@@ -155,7 +155,7 @@ SIGNALS = (
     S("/wheel/{wheel}", "bottoming_drag_N", "number", "N", "bottoming drag load F_bu", "tire kernel (Eq. 3e)",
       _wheel(kt.FBU)),
     S("/wheel/{wheel}", "in_contact", "boolean", "", "tire touches the runway", "tire kernel",
-      lambda b, i: b.wheel[:, kt.CONTACT, i] > 0.5),
+      lambda b, i: b.wheel[kt.CONTACT, i] > 0.5),
 )
 del S
 
