@@ -78,9 +78,41 @@ def run():
             "refine_evals": int(spent[0]), "skipped": int(counts[sp.C_PEAK_SKIPPED]), "steps": 100}
 
 now = run()
+
+def first_trials(n=400):
+    # (stop said by _trial, evaluations _refine then made, trace rows it added) on random brackets
+    rng = np.random.default_rng(7)
+    out = []
+    for case in range(n):
+        xa, xb, xc = np.sort(rng.uniform(0.0, 1.0, 3))
+        xl = xa - rng.uniform(0.01, 0.3) if case % 3 else math.nan
+        xr = xc + rng.uniform(0.01, 0.3) if case % 4 else math.nan
+        shape, scale = case % 4, 10.0 ** rng.uniform(-9, 2)  # a concave parabola, a line (monotone), a V, noise
+        def f(x):
+            if shape == 0:
+                return 1.0 - (x - xb) ** 2 * scale
+            if shape == 1:
+                return 0.3 * x
+            if shape == 2:
+                return 1.0 - abs(x - xb) * scale
+            return rng.normal()
+        fl, fa, fb, fc, fr = (f(x) if math.isfinite(x) else math.nan for x in (xl, xa, xb, xc, xr))
+        k = case % 2
+        stop = sp._trial(0, False, xl, fl, xa, fa, xb, fb, xc, fc, xr, fr, qtol[k])[0]
+        counts = np.zeros(sp.N_COUNTS, dtype=np.int64)
+        trace = np.empty((64, 1)); judge = np.zeros(0, dtype=np.int64)
+        y = np.zeros(2); K = np.zeros((7, 2)); Pd = np.zeros((7, 4))
+        memo_u = np.empty(sp.MEMO_POINTS); memo_Q = np.empty((sp.MEMO_POINTS, nq)); memo_R = np.empty((sp.MEMO_POINTS, 0))
+        n_trace, _ = refine(k, 1.0, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, 0.2, H, y, K, y, K, H, Pd, None, qtol,
+                            np.full((2, nq), -np.inf), np.zeros((2, nq)), np.zeros((2, nq)), judge, trace, 0, counts,
+                            np.zeros(2), None, None, None, np.zeros(nq), np.zeros(0), memo_u, memo_Q, memo_R, 0)
+        out.append([bool(stop), int(counts[sp.C_PEAK_EVALS]), int(n_trace)])
+    return out
+
+trials = first_trials()
 sp.BOUND_FRACTION = -1.0   # the same search without the secant bound's early end (on to REFINE_WIDTH)
 sp.SNAP_FRACTION = 0.0
-print(json.dumps({"now": now, "width_only": run(), "width": sp.REFINE_WIDTH, "h": H, "roundoff": sp.BOUND_ROUNDOFF,
+print(json.dumps({"now": now, "trials": trials, "width_only": run(), "width": sp.REFINE_WIDTH, "h": H, "roundoff": sp.BOUND_ROUNDOFF,
                   "fraction": 0.5}))
 """
 
@@ -112,6 +144,15 @@ def test_an_extreme_inside_a_step_is_found_within_round_off(searched, k, peak, a
         assert abs(s["t"][k] - at) <= tol / slope * 1.01
     # and no further from it than the search that refines to REFINE_WIDTH
     assert abs(got - searched["width_only"]["max"][k]) <= tol
+
+
+def test_a_refinement_skipped_by_its_first_trial_would_have_done_nothing(searched):
+    """track_step calls _refine only where _trial(0, ...) lets it go: on random brackets, a stop means _refine
+    evaluates and records nothing, and a go means it evaluates at least one point (so both outcomes occur)."""
+    trials = searched["trials"]
+    for stop, evals, rows in trials:
+        assert (evals == 0 and rows == 0) if stop else evals >= 1, (stop, evals, rows)
+    assert {stop for stop, _, _ in trials} == {True, False}
 
 
 def test_the_bound_ends_refinements_earlier_than_refining_to_the_width(searched):

@@ -278,6 +278,42 @@ def _kink_bound_late(s, V, k):
 
 
 @njit(cache=True)
+def _trial(it, kinked, xl, fl, xa, fa, xb, fb, xc, fc, xr, fr, tol):
+    """Trial ``it`` of a refinement (:func:`_refine`) on its bracket: (stop, x, parabolic, bracketed).
+
+    ``stop`` True: the refinement ends before evaluating anything more (the
+    secant bound holds the extreme, or no parabolic step fits and the
+    points do not bracket one, or the bracket is narrow enough).  Plain
+    floats, no side effects: :func:`track_step` asks it first, so that a
+    refinement that would stop at once costs no call of :func:`_refine`.
+    """
+    bracketed = fb >= fa and fb >= fc and xa < xb < xc
+    lo, hi = math.inf, math.inf
+    if bracketed:
+        lo, hi = _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr)
+        if max(lo, hi) - fb <= BOUND_FRACTION * min(tol, BOUND_ROUNDOFF * max(abs(fb), 1.0)):
+            return True, math.nan, False, bracketed
+    parabolic = False
+    xv = math.nan
+    if it % 2 == 0 and not kinked:  # parabolic steps (smooth extremes) alternate with golden sections (kinks)
+        xv = _vertex(xa, fa, xb, fb, xc, fc)
+        if not (xv > xa and xv < xc) or abs(xv - xb) < 1e-6:
+            xv = math.nan
+        parabolic = math.isfinite(xv)
+    if not parabolic:
+        if not bracketed or xc - xa < REFINE_WIDTH:
+            return True, math.nan, False, bracketed
+        if kinked and math.isfinite(max(lo, hi)):
+            # a kink or a jump: halve the side whose bound is the higher (the bound shrinks with it)
+            xv = 0.5 * (xb + xc) if hi >= lo else 0.5 * (xa + xb)
+        elif xc - xb > xb - xa:
+            xv = xb + 0.381966 * (xc - xb)
+        else:
+            xv = xb - 0.381966 * (xb - xa)
+    return False, xv, parabolic, bracketed
+
+
+@njit(cache=True)
 def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux,
             judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo):
     """Refine the extreme of s q_k from the bracket (xa, xb, xc) (fractions of the step; < 0: the previous one).
@@ -297,29 +333,9 @@ def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_
     """
     kinked = False  # a parabolic step missed its prediction by a good part of the bracket's spread: no more of them
     for it in range(REFINE_STEPS):
-        bracketed = fb >= fa and fb >= fc and xa < xb < xc
-        lo, hi = math.inf, math.inf
-        if bracketed:
-            lo, hi = _side_bounds(xl, fl, xa, fa, xb, fb, xc, fc, xr, fr)
-            if max(lo, hi) - fb <= BOUND_FRACTION * min(qtol[k], BOUND_ROUNDOFF * max(abs(fb), 1.0)):
-                break
-        parabolic = False
-        xv = math.nan
-        if it % 2 == 0 and not kinked:  # parabolic steps (smooth extremes) alternate with golden sections (kinks)
-            xv = _vertex(xa, fa, xb, fb, xc, fc)
-            if not (xv > xa and xv < xc) or abs(xv - xb) < 1e-6:
-                xv = math.nan
-            parabolic = math.isfinite(xv)
-        if not parabolic:
-            if not bracketed or xc - xa < REFINE_WIDTH:
-                break
-            if kinked and math.isfinite(max(lo, hi)):
-                # a kink or a jump: halve the side whose bound is the higher (the bound shrinks with it)
-                xv = 0.5 * (xb + xc) if hi >= lo else 0.5 * (xa + xb)
-            elif xc - xb > xb - xa:
-                xv = xb + 0.381966 * (xc - xb)
-            else:
-                xv = xb - 0.381966 * (xb - xa)
+        stop, xv, parabolic, bracketed = _trial(it, kinked, xl, fl, xa, fa, xb, fb, xc, fc, xr, fr, qtol[k])
+        if stop:
+            break
         xv = _near_known(xv, xa, xb, xc, memo_u, n_memo)
         n_trace, n_memo = _point(xv, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val, pk_t, pk_aux, judge, trace,
                                  n_trace, counts, yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
@@ -445,9 +461,10 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
                     elif best == 0:
                         xa, xb, xc, fa, fb, fc = 0.0, PEAK_THETA[1], PEAK_THETA[2], s * V[0, k], s * V[1, k], s * V[2, k]
                         xl, fl, xr, fr = math.nan, math.nan, PEAK_THETA[3], s * V[3, k]
-                n_trace, n_memo = _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_prev,
-                                          h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts,
-                                          yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
+                if not _trial(0, False, xl, fl, xa, fa, xb, fb, xc, fc, xr, fr, qtol[k])[0]:  # else it stops at once
+                    n_trace, n_memo = _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_prev,
+                                              h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts,
+                                              yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
             # a kink between the points (a contact starting or ending, a strut on a stop, a profile vertex):
             # a local extreme of the points whose arms, extended, meet beyond the running extreme
             for p in range(1, 4):
@@ -470,10 +487,12 @@ def track_step(t, h, y, K, Pd, P, V, Q_end, R_end, pk_val, pk_t, pk_aux, qtol, q
                 if _kink_bound(p, s, V, k, h, h_prev) <= pk_val[sgn, k] + qtol[k]:
                     continue
                 xl, fl, xr, fr = _outer(p, s, V, k, h, h_prev)
-                n_trace, n_memo = _refine(k, s, xl, fl, PEAK_THETA[p - 1], PEAK_THETA[p], PEAK_THETA[p + 1], xr,
-                                          s * V[p - 1, k], fp, s * V[p + 1, k], fr, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, qtol, pk_val,
-                                          pk_t, pk_aux, judge, trace, n_trace, counts, yq, acc, wbuf, sbuf, Q, R,
-                                          memo_u, memo_Q, memo_R, n_memo)
+                xa, xb, xc, fa, fc = PEAK_THETA[p - 1], PEAK_THETA[p], PEAK_THETA[p + 1], s * V[p - 1, k], s * V[p + 1, k]
+                if _trial(0, False, xl, fl, xa, fa, xb, fp, xc, fc, xr, fr, qtol[k])[0]:
+                    continue  # the refinement would stop at once
+                n_trace, n_memo = _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fp, fc, fr, t, h, y, K, y_prev, K_prev,
+                                          h_prev, Pd, P, qtol, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts, yq,
+                                          acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo)
     for k in range(nq):
         V[7, k] = V[0, k]
         V[0, k] = Q_end[k]
