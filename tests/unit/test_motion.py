@@ -61,3 +61,23 @@ def test_a_takeoff_roll_records_the_speed_and_ends_at_rotation(tmp_path):
     np.testing.assert_allclose(np.diff(r["/airframe"]["nose_gear_x_m"]) > 0, True)
     # the step bound used the largest speed
     assert r.stats["max_step_s"] * 55 * 0.514444 <= r.stats["step_length_m"] * (1 + 1e-9)
+
+
+def test_one_time_gives_the_value_of_the_table_at_that_time_bit_for_bit():
+    """x(t) and V(t) for one time (the scalar path, without arrays) equal the vectorized ones exactly, for
+    times before, inside, on the knots of and after the segment table, and nan where the time is nan."""
+    from taxi_sim.dynamics.motion import force_roll
+
+    profiles = [ConstantSpeed(3.0, 30.0), Accelerating(1.0, 5.0, 2.0, 40.0),
+                Accelerating(1.0, 50.0, -2.0, 0.0, stop_at_end=True, kind="landing"),
+                force_roll(0.0, 5.0, 60.0, lambda v: 3.0 - 1e-3 * v * v)]
+    rng = np.random.default_rng(3)
+    for m in profiles:
+        ts = np.concatenate([rng.uniform(-5.0, 60.0, 300), m.t, [0.0, -1.0]])
+        X, V = m.x(ts), m.speed(ts)
+        for i, t in enumerate(ts):
+            for one in (float(t), np.float64(t), int(t) if t == int(t) else float(t)):
+                x, v = m.x(one), m.speed(one)
+                assert isinstance(x, np.floating) and isinstance(v, np.floating)
+                assert x == X[i] and v == V[i], (m.kind, t)
+        assert np.isnan(m.x(float("nan"))) and np.isnan(m.x(np.array([np.nan]))[0])
