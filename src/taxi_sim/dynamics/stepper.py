@@ -80,6 +80,7 @@ class CompiledStepper:
         # side's): one compiled function fewer to load at start-up
         nd = self.model.n
         acc, w, s = c.evaluate(self.P, np.zeros(1), self.y[None])
+        self._forces0 = (acc, w.copy(), s.copy())  # the first output sample's forces: the same state and time
         self.f[:nd] = self.y[nd:]
         self.f[nd:] = acc[0]
         self.wbuf[:] = w[0]
@@ -100,7 +101,7 @@ class CompiledStepper:
         h, trace0 = self._start()
         t0 = np.zeros(1)
         Y0 = self.y[None, :].copy()
-        yield t0, Y0, self.c.evaluate(self.P, t0, Y0), trace0
+        yield t0, Y0, self._forces0, trace0
         per_step = int(np.ceil(self.max_step * self.rate)) + 2
         Y = np.empty((self.CHUNK_SAMPLES + per_step, len(self.y)))
         T = np.empty(len(Y))
