@@ -90,3 +90,36 @@ def test_readme_topic_table_is_the_generated_one():
     while end < len(text) and text[end].startswith("|"):
         end += 1
     assert "\n".join(text[start:end]) == markdown_table()
+
+
+def test_each_field_is_its_own_component_of_the_compiled_forces(run):
+    """The assembled fields (component-major views) against the compiled forces evaluated here at the run's
+    states: each wheel's and strut's row of its own component, the stations' A10 sums, the states less trim."""
+    from taxi_sim.dynamics.compiled import evaluate, pack
+    from taxi_sim.kernels import airframe as kf
+    from taxi_sim.kernels import tire as kt
+    from taxi_sim.results.outputs import assemble
+
+    m = run.model
+    rng = np.random.default_rng(4)
+    t = run.times[:40]
+    Y = np.tile(np.concatenate([run.trim.position, np.zeros(m.n)]), (len(t), 1))
+    Y += rng.normal(0.0, 1e-3, Y.shape)  # every component different from every other
+    acc, w, s = evaluate(pack(m, float(t[-1])), t, Y)
+    out = assemble(m, run.trim.position, t, Y, acc, w, s)
+    for j, name in enumerate(m.wheel_names):
+        o = out[f"/wheel/{name}"]
+        np.testing.assert_array_equal(o["vertical_load_N"], w[:, kt.VERTICAL, j])
+        np.testing.assert_array_equal(o["deflection_m"], w[:, kt.DEFLECTION, j])
+        np.testing.assert_array_equal(o["in_contact"], w[:, kt.CONTACT, j] > 0.5)
+        assert o["vertical_load_N"].flags.c_contiguous
+    for i, name in enumerate(m.strut_names):
+        o = out[f"/strut/{name}"]
+        np.testing.assert_array_equal(o["stroke_m"], s[:, kf.R_STROKE, i])
+        np.testing.assert_array_equal(o["force_N"], s[:, kf.R_FORCE, i])
+        np.testing.assert_array_equal(o["axle_z_m"], Y[:, m.n_air + i])
+    np.testing.assert_array_equal(out["/airframe"]["pitch_rad"], Y[:, 1] - run.trim.position[1])
+    np.testing.assert_array_equal(out["/airframe"]["roll_rate_radps"], Y[:, m.n + 2])
+    for k, st in enumerate(m.station_names):
+        g = sum(acc[:, c] * m.S[k, c] for c in range(m.n_air)) / m.G0   # A10, term by term
+        np.testing.assert_allclose(out["/stations"][f"{ident(st)}_accel_g"], g, rtol=1e-12, atol=1e-12)
