@@ -19,7 +19,7 @@ import numpy as np
 from . import njit
 
 from . import strut as strut_law
-from .spd import solve_sub
+from .spd import factor_sub, solve_factored
 from .tire import N_ROWS, pneumatic_one, spring_one
 
 # Rows of the per-strut output array (strut_out): the strut law's parts (strut.TOTAL..STOP) after
@@ -269,12 +269,10 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
             za_v += A.T[i, k] * y[n + k]
         s = G.rigging[i] - (za - y[na + i])
         sd = y[n + na + i] - za_v
-        parts = strut_out[R_FORCE:R_FORCE + strut_law.N_OUT, i]  # the strut law's parts, in place
-        if G.stiction:
-            wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
-            strut_law.strut_force_sliding(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, parts, wm)
-        else:
-            strut_law.strut_force(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, parts)
+        wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
+        parts = strut_law.strut_parts(i, s, sd, strut_out[R_TIRE_DRAG, i], G.SP, G.PIN, G.damping, G.stiction, wm)
+        for k in range(strut_law.N_OUT):                          # the strut law's parts (TOTAL..STOP)
+            strut_out[R_FORCE + k, i] = parts[k]
         strut_out[R_STROKE, i] = s
         strut_out[R_STROKE_RATE, i] = sd
     lift, moment, pitch_damping = aero_loads(A, speed)
@@ -321,11 +319,16 @@ def stick_matrix(T, mass, unsprung_mass):
 
 # Work arrays of the stick-slip solve (stick_work): after the ns rows of the Cholesky factor, one
 # row each of sliding friction, breakout, need, friction and right-hand side; the flags hold the
-# system's strut indices and each strut's state (free, sticking, sliding after all).
+# system's strut indices, each strut's state (free, sticking, sliding after all) and, in
+# flags[F_CACHE, 0], which struts the factor in the work array is of (1 + their bit mask; 0: none), so
+# that an evaluation with the same struts sticking as the last solve reuses it (the same factor to the
+# bit: same rows of the same stick_D).  The work arrays therefore belong to the stick_D packed with them.
 W_SLIDE, W_BREAKOUT, W_NEED, W_F, W_B = range(5)
 W_ROWS = 5
-F_INDEX, F_STATE = range(2)
-F_ROWS = 2
+F_INDEX, F_STATE, F_CACHE = range(3)
+F_ROWS = 3
+#: Most struts whose set fits the cache key's bit mask (more: the factor is made at every solve).
+CACHE_STRUTS = 62
 S_FREE, S_STICK, S_FIXED = 0, 1, 2
 
 
@@ -378,13 +381,16 @@ def stick(A, G, y, acc, strut_out):
             for k in range(na):
                 za += A.T[i, k] * acc[k]
             need[i] = acc[na + i] - za + strut_out[R_STROKE_RATE, i] / strut_law.STICK_TIME
+    cache = G.stick_D.shape[0] == ns and ns <= CACHE_STRUTS   # the factor kept only with the packed stick_D
     D = G.stick_D if G.stick_D.shape[0] == ns else stick_matrix(A.T, A.mass, G.unsprung_mass)
     for _ in range(ns):
         c = 0
+        key = 1
         for i in range(ns):
             if state[i] == S_STICK:
                 idx[c] = i
                 c += 1
+                key += 1 << i
         if c == 0:
             break
         for a in range(c):
@@ -393,7 +399,12 @@ def stick(A, G, y, acc, strut_out):
             for j in range(ns):
                 if state[j] == S_FIXED:
                     b[a] -= D[i, j] * f[j]
-        solve_sub(D, idx, c, work, b)
+        if not (cache and flag[F_CACHE, 0] == key):
+            flag[F_CACHE, 0] = 0
+            factor_sub(D, idx, c, work)
+            if cache:
+                flag[F_CACHE, 0] = key
+        solve_factored(work, c, b)
         worst, over = -1, 0.0
         for a in range(c):
             i = idx[a]

@@ -16,7 +16,9 @@ Numerical Algorithms", 2nd ed., Theorem 10.4): the computed x solves (A + dA) x 
 The factor goes into a work array the caller owns (preallocated once), the right-hand side is
 overwritten by the solution, and the rows and columns of the submatrix are picked from D by an
 index array: nothing is copied or allocated per call, and the same code runs as plain Python
-(:func:`taxi_sim.kernels.use_python`).
+(:func:`taxi_sim.kernels.use_python`).  The factor (:func:`factor_sub`) and the two triangular
+solves (:func:`solve_factored`) are separate so that a caller solving again with the same rows
+(the same struts sticking at the next evaluation) reuses the factor it holds.
 """
 
 from __future__ import annotations
@@ -26,6 +28,45 @@ import math
 import numpy as np
 
 from . import njit
+
+
+@njit(cache=True)
+def factor_sub(D, idx, c, L):
+    """The Cholesky factor of D[idx[:c]][:, idx[:c]] into L's leading c x c lower triangle.
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        When a pivot is not positive (the matrix is not positive definite to machine precision,
+        singular included).
+    """
+    for a in range(c):
+        ia = idx[a]
+        for e in range(a + 1):
+            s = D[ia, idx[e]]
+            for k in range(e):
+                s -= L[a, k] * L[e, k]
+            if e < a:
+                L[a, e] = s / L[e, e]
+            elif s > 0.0:
+                L[a, a] = math.sqrt(s)
+            else:  # zero, negative or NaN pivot
+                raise np.linalg.LinAlgError("the stick-slip matrix is not positive definite")
+
+
+@njit(cache=True)
+def solve_factored(L, c, b):
+    """Solve L L^T x = b[:c] in place (x into ``b``) with the factor of :func:`factor_sub`."""
+    for a in range(c):          # L z = b
+        s = b[a]
+        for k in range(a):
+            s -= L[a, k] * b[k]
+        b[a] = s / L[a, a]
+    for a in range(c - 1, -1, -1):  # L^T x = z
+        s = b[a]
+        for k in range(a + 1, c):
+            s -= L[k, a] * b[k]
+        b[a] = s / L[a, a]
 
 
 @njit(cache=True)
@@ -52,25 +93,5 @@ def solve_sub(D, idx, c, L, b):
         When a pivot is not positive (the matrix is not positive definite to machine precision,
         singular included): no solution is returned.
     """
-    for a in range(c):
-        ia = idx[a]
-        for e in range(a + 1):
-            s = D[ia, idx[e]]
-            for k in range(e):
-                s -= L[a, k] * L[e, k]
-            if e < a:
-                L[a, e] = s / L[e, e]
-            elif s > 0.0:
-                L[a, a] = math.sqrt(s)
-            else:  # zero, negative or NaN pivot
-                raise np.linalg.LinAlgError("the stick-slip matrix is not positive definite")
-    for a in range(c):          # L z = b
-        s = b[a]
-        for k in range(a):
-            s -= L[a, k] * b[k]
-        b[a] = s / L[a, a]
-    for a in range(c - 1, -1, -1):  # L^T x = z
-        s = b[a]
-        for k in range(a + 1, c):
-            s -= L[k, a] * b[k]
-        b[a] = s / L[a, a]
+    factor_sub(D, idx, c, L)
+    solve_factored(L, c, b)

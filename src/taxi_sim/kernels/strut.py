@@ -49,8 +49,8 @@ WINDOW_STATE, WINDOW_IN, WINDOW_OUT_UP, WINDOW_OUT_DOWN = 0, 1, 2, 3
 
 # Rows of the per-strut parameter array SP (rows x n_struts).
 (STROKE, AREA, V0, P_REF, S_REF, EXPONENT, P_ATM, MAX_AIR, K_STOP, C_STOP, SEAL, MU_BEARING,
- BEARING_SPACING, AXLE_BELOW_BEARING, N_PIN, OIL_AH3, DISCHARGE, BREAKOUT) = range(18)
-N_PARAMS = 18
+ BEARING_SPACING, AXLE_BELOW_BEARING, N_PIN, OIL_AH3, DISCHARGE, BREAKOUT, PIN_PER_STEP) = range(19)
+N_PARAMS = 19
 # Rows of the metering-pin array PIN (n_struts x 3 x n_points): stroke [m], orifice areas [m^2].
 PIN_STROKE, PIN_AREA_COMPRESSION, PIN_AREA_REBOUND = range(3)
 # Entries of the output vector filled by strut_force.
@@ -58,25 +58,30 @@ TOTAL, AIR, HYDRAULIC, FRICTION, STOP = range(5)
 N_OUT = 5
 
 
-@njit(cache=True)
-def _table(xs, ys, n, x):
-    """Piecewise-linear y(x) through the first n points, held beyond the ends."""
-    if n == 1 or x <= xs[0]:
-        return ys[0]
-    if x >= xs[n - 1]:
-        return ys[n - 1]
-    lo, hi = 0, n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if xs[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    w = (x - xs[lo]) / (xs[hi] - xs[lo])
-    return ys[lo] + w * (ys[hi] - ys[lo])
+@njit(cache=True, inline='always')
+def _pin_area(PIN, i, row, n, per_step, x):
+    """Orifice area of strut i's metering-pin table (row ``row``) at stroke x (S2): piecewise linear, held beyond the ends.
+
+    The interval is found from a guess, ``per_step`` (x - x_0) with per_step = (n - 1) / (x_n-1 - x_0) (exact for
+    evenly spaced points, as pins are usually given), then walked to the one interval with
+    x_lo <= x < x_lo+1: the same interval as a bisection, so the same area to the bit, whatever the spacing.
+    """
+    if n == 1 or x <= PIN[i, PIN_STROKE, 0]:
+        return PIN[i, row, 0]
+    if x >= PIN[i, PIN_STROKE, n - 1]:
+        return PIN[i, row, n - 1]
+    lo = int((x - PIN[i, PIN_STROKE, 0]) * per_step)
+    lo = min(max(lo, 0), n - 2)
+    while lo > 0 and PIN[i, PIN_STROKE, lo] > x:
+        lo -= 1
+    while lo < n - 2 and PIN[i, PIN_STROKE, lo + 1] <= x:
+        lo += 1
+    x0 = PIN[i, PIN_STROKE, lo]
+    w = (x - x0) / (PIN[i, PIN_STROKE, lo + 1] - x0)
+    return PIN[i, row, lo] + w * (PIN[i, row, lo + 1] - PIN[i, row, lo])
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def air_force(i, s, SP):
     """Air-spring force [N] of strut i at stroke s (S1)."""
     area = SP[AREA, i]
@@ -86,7 +91,7 @@ def air_force(i, s, SP):
     return area * (SP[P_REF, i] * (v_ref / (v0 - area * s_air)) ** SP[EXPONENT, i] - SP[P_ATM, i])
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def friction_levels(i, s, drag, SP):
     """Sliding friction F_c and breakout F_s [N] of strut i at stroke s under the axle drag load (S3, S5)."""
     normal = 0.0
@@ -98,8 +103,14 @@ def friction_levels(i, s, drag, SP):
     return SP[SEAL, i] + bearing, SP[BREAKOUT, i] + bearing
 
 
-@njit(cache=True)
-def _strut(i, s, sd, drag, SP, PIN, damping, out, sliding, window=WINDOW_STATE):
+@njit(cache=True, inline='always')
+def strut_parts(i, s, sd, drag, SP, PIN, damping, sliding, window=WINDOW_STATE):
+    """The strut law (S1-S5), the one implementation: (total, air, hydraulic, friction, stop) [N] of strut i.
+
+    ``sliding`` False: the smoothed friction F_c tanh(s'/v_f) (S3); True: Karnopp's sliding friction
+    (S5), F_c sign(s') outside the stick window (``window``: by the stroke rate, or held by the
+    stepper), 0 inside it.  Compiled inline into its callers (no array crosses a call).
+    """
     air = air_force(i, s, SP)
     over = s - SP[STROKE, i]
     stop = 0.0
@@ -112,22 +123,31 @@ def _strut(i, s, sd, drag, SP, PIN, damping, out, sliding, window=WINDOW_STATE):
     if damping:
         n = int(SP[N_PIN, i])
         row = PIN_AREA_COMPRESSION if sd >= 0.0 else PIN_AREA_REBOUND
-        a = _table(PIN[i, PIN_STROKE], PIN[i, row], n, s)
-        hyd = SP[OIL_AH3, i] / (2.0 * (SP[DISCHARGE, i] * a) ** 2) * sd * abs(sd)
-        slide, _ = friction_levels(i, s, drag, SP)
-        if sliding:
+        a = _pin_area(PIN, i, row, n, SP[PIN_PER_STEP, i], s)
+        hyd = SP[OIL_AH3, i] / (2.0 * (SP[DISCHARGE, i] * a) ** 2) * sd * abs(sd)      # S2
+        if sliding:                                                                     # S5
+            side = 0
             if window == WINDOW_STATE:
                 if abs(sd) > STICK_VELOCITY:
-                    fric = slide if sd > 0.0 else -slide
+                    side = 1 if sd > 0.0 else -1
             elif window == WINDOW_OUT_UP:
-                fric = slide
+                side = 1
             elif window == WINDOW_OUT_DOWN:
-                fric = -slide
-        else:
+                side = -1
+            if side != 0:                       # inside the window the caller solves the friction
+                slide, _ = friction_levels(i, s, drag, SP)
+                fric = slide if side > 0 else -slide
+        else:                                                                           # S3
+            slide, _ = friction_levels(i, s, drag, SP)
             fric = slide * math.tanh(sd / FRICTION_VELOCITY)
         if s < 0.0 or over > 0.0:
             stop += SP[C_STOP, i] * sd
-    total = air + hyd + fric + stop
+    return air + hyd + fric + stop, air, hyd, fric, stop
+
+
+@njit(cache=True, inline='always')
+def _into(parts, out):
+    total, air, hyd, fric, stop = parts
     out[TOTAL] = total
     out[AIR] = air
     out[HYDRAULIC] = hyd
@@ -136,7 +156,7 @@ def _strut(i, s, sd, drag, SP, PIN, damping, out, sliding, window=WINDOW_STATE):
     return total
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def strut_force(i, s, sd, drag, SP, PIN, damping, out):
     """Force of strut i at stroke s, stroke rate sd and axle drag load drag; parts into out[0:5].
 
@@ -144,17 +164,17 @@ def strut_force(i, s, sd, drag, SP, PIN, damping, out):
     orifice, friction and stop damping (energy tests).  Friction is the
     smoothed sliding law F_c tanh(s'/v_f) (S3).
     """
-    return _strut(i, s, sd, drag, SP, PIN, damping, out, False)
+    return _into(strut_parts(i, s, sd, drag, SP, PIN, damping, False), out)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def strut_force_sliding(i, s, sd, drag, SP, PIN, damping, out, window=WINDOW_STATE):
     """:func:`strut_force` with Karnopp's sliding friction (S5): F_c sign(s') outside the stick window, 0 inside.
 
     Inside the window the caller solves the friction that holds the stroke
     (kernels.airframe) and limits it to the breakout of :func:`friction_levels`.
     """
-    return _strut(i, s, sd, drag, SP, PIN, damping, out, True, window)
+    return _into(strut_parts(i, s, sd, drag, SP, PIN, damping, True, window), out)
 
 
 @njit(cache=True)
@@ -199,6 +219,7 @@ def pack_struts(struts, static_force):
         PIN[i, PIN_STROKE, :n], PIN[i, PIN_AREA_COMPRESSION, :n], PIN[i, PIN_AREA_REBOUND, :n] = xs, ac, ar
         PIN[i, PIN_AREA_COMPRESSION:, n:] = 1.0      # unused columns: finite areas
         SP[N_PIN, i] = n
+        SP[PIN_PER_STEP, i] = (n - 1) / (xs[-1] - xs[0]) if n > 1 and xs[-1] > xs[0] else 0.0  # _pin_area's guess
         SP[OIL_AH3, i] = o.oil_density * o.hydraulic_area ** 3     # k = rho A_h^3 / (2 (C_d A_n)^2), S2
         SP[DISCHARGE, i] = o.discharge_coefficient
         p0 = o.air_pressure_extended + o.atmospheric_pressure
