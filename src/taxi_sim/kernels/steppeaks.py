@@ -63,14 +63,31 @@ SNAP_FRACTION = 0.02
 MEMO_POINTS = 256
 
 
+@njit(cache=True, inline='always')
+def _weight(Pd, j, x, x2):
+    """Stage j's weight of Shampine's interpolant at fraction x of the step (x2 = x^2)."""
+    return Pd[j, 0] * x + Pd[j, 1] * x2 + Pd[j, 2] * x2 * x + Pd[j, 3] * x2 * x2
+
+
 @njit(cache=True)
 def dense(y, h, K, Pd, x, out):
-    """Shampine's 4th-order interpolant at fraction x of the step into ``out``."""
+    """Shampine's 4th-order interpolant at fraction x of the step into ``out``.
+
+    The seven stage weights are formed once, not once per component (the same
+    arithmetic, in the same order).
+    """
     x2 = x * x
+    b0, b1, b2, b3 = _weight(Pd, 0, x, x2), _weight(Pd, 1, x, x2), _weight(Pd, 2, x, x2), _weight(Pd, 3, x, x2)
+    b4, b5, b6 = _weight(Pd, 4, x, x2), _weight(Pd, 5, x, x2), _weight(Pd, 6, x, x2)
     for k in range(y.shape[0]):
         q = 0.0
-        for j in range(7):
-            q += K[j, k] * (Pd[j, 0] * x + Pd[j, 1] * x2 + Pd[j, 2] * x2 * x + Pd[j, 3] * x2 * x2)
+        q += K[0, k] * b0
+        q += K[1, k] * b1
+        q += K[2, k] * b2
+        q += K[3, k] * b3
+        q += K[4, k] * b4
+        q += K[5, k] * b5
+        q += K[6, k] * b6
         out[k] = y[k] + h * q
 
 
