@@ -133,7 +133,7 @@ class Packed(NamedTuple):
     roll: Longitudinal
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def segment(M, t):
     """The motion segment k holding time t: the last k with M.t[k] <= t (bisection; 0 before the first)."""
     lo, hi = 0, M.t.shape[0]
@@ -146,7 +146,7 @@ def segment(M, t):
     return lo
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def kinematics(M, t):
     """Nose-gear x [m] and speed V [m/s] at time t (M1): exact piecewise-constant-acceleration motion."""
     k = segment(M, t)
@@ -154,7 +154,7 @@ def kinematics(M, t):
     return M.x[k] + M.v[k] * dt + 0.5 * M.a[k] * dt * dt, M.v[k] + M.a[k] * dt
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def roll_forces(L, accel, speed, qbar, lift, vertical):
     """Thrust T [N] and total brake force B [N] that make the prescribed acceleration (L1, L2).
 
@@ -176,7 +176,7 @@ def roll_forces(L, accel, speed, qbar, lift, vertical):
     return L.thrust, L.thrust - drag - rolling - L.mass * accel
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def aero_loads(A, speed):
     """Taxi lift [N], pitching moment [N m] and pitch-damping coefficient [N m s] at speed V (A6, A7)."""
     qbar = A.half_rho * speed ** 2
@@ -337,7 +337,7 @@ def stick_work(ns):
     return np.zeros((ns + W_ROWS, ns)), np.zeros((F_ROWS, ns), dtype=np.int64)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def stick(A, G, y, acc, strut_out):
     """Karnopp stick-slip of the seal and bearing friction (S5): the friction of struts in the stick window.
 
@@ -456,7 +456,7 @@ def q_offsets(n_stations, n_struts, n_wheels):
     return {b: int(s) for b, s in zip(Q_BLOCKS, starts)}, int(starts[-1])
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def quantities(P, acc, wheel_out, strut_out, Q, rigid):
     """The tracked quantities Q (see Q_BLOCKS) and each station's rigid part ``rigid`` [g] (A10)."""
     S = P.air.S

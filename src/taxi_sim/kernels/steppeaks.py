@@ -91,7 +91,7 @@ def dense(y, h, K, Pd, x, out):
         out[k] = y[k] + h * q
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def record(t, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace):
     """Fold one evaluated solution point into the peaks; append the judged stations to the trace."""
     for k in range(Q.shape[0]):
@@ -111,7 +111,7 @@ def record(t, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace):
     return n_trace
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _evaluate_point(t, yq, P, acc, wbuf, sbuf, Q, R, counts):
     n = yq.shape[0] // 2
     calls = counts[C_PEAK_TIRE_CALLS:C_PEAK_TIRE_CALLS + 1]
@@ -123,7 +123,7 @@ def _evaluate_point(t, yq, P, acc, wbuf, sbuf, Q, R, counts):
 
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _point(u, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts,
            yq, acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo):
     """The quantities Q, R at t + u h (u < 0: the previous step, see _dense_at), recorded; (n_trace, n_memo).
@@ -156,7 +156,7 @@ def _point(u, t, h, y, K, y_prev, K_prev, h_prev, Pd, P, pk_val, pk_t, pk_aux, j
     return n_trace, n_memo
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _dense_at(u, t, h, y, K, y_prev, K_prev, h_prev, Pd, out):
     """The solution at t + u h (u >= 0, this step) or t + u h_prev (u < 0, the previous step); its time."""
     if u >= 0.0:
@@ -166,7 +166,7 @@ def _dense_at(u, t, h, y, K, y_prev, K_prev, h_prev, Pd, out):
     return t + u * h_prev
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _can_skip(h, V, Q_end, pk_val, qtol, qcap, h_prev):
     """True if no quantity can beat its running extreme by more than qtol, or reach its cap, inside the step.
 
@@ -189,7 +189,7 @@ def _can_skip(h, V, Q_end, pk_val, qtol, qcap, h_prev):
     return skip
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _first_half_free(h, V, pk_val, qtol, qcap, h_prev):
     """True if no quantity can beat its running extreme by more than qtol, or reach its cap, in the step's first half.
 
@@ -217,7 +217,7 @@ def _first_half_free(h, V, pk_val, qtol, qcap, h_prev):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _kink_bound(p, s, V, k, h, h_prev):
     """The most s q can reach between points p - 1 and p + 1 of the step if it has a kink there.
 
@@ -248,7 +248,7 @@ def _kink_bound(p, s, V, k, h, h_prev):
     return fp + max(abs(fp - f_m), abs(f_p1 - fp))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _near_known(xv, xa, xb, xc, memo_u, n_memo):
     """A point of the step already evaluated within SNAP_FRACTION of the bracket (xa, xc) of the trial xv, else xv.
 
@@ -265,7 +265,7 @@ def _near_known(xv, xa, xb, xc, memo_u, n_memo):
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _outer(i, s, V, k, h, h_prev):
     """The points beyond the bracket of point i of the step's five (x, s q each; nan where there is none)."""
     xl = fl = xr = fr = math.nan
@@ -276,7 +276,7 @@ def _outer(i, s, V, k, h, h_prev):
     return xl, fl, xr, fr
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _kink_bound_late(s, V, k):
     """The most s q can reach in [1/2, 3/4] of the step if it has a kink there, the first quarter point unknown.
 
@@ -294,7 +294,7 @@ def _kink_bound_late(s, V, k):
     return f2
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _trial(it, kinked, xl, fl, xa, fa, xb, fb, xc, fc, xr, fr, tol):
     """Trial ``it`` of a refinement (:func:`_refine`) on its bracket: (stop, x, parabolic, bracketed).
 
@@ -380,7 +380,7 @@ def _refine(k, s, xl, fl, xa, xb, xc, xr, fa, fb, fc, fr, t, h, y, K, y_prev, K_
     return n_trace, n_memo
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _quarter(t, h, y, K, y_prev, K_prev, h_prev, Pd, P, V, pk_val, pk_t, pk_aux, judge, trace, n_trace, counts, yq,
              acc, wbuf, sbuf, Q, R, memo_u, memo_Q, memo_R, n_memo):
     """Evaluate (and record) the step's point at PEAK_THETA[1] into V[1]; (n_trace, n_memo)."""
