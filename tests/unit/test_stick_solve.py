@@ -153,3 +153,33 @@ def test_stick_with_its_work_arrays_as_with_fresh_ones():
     acc2, _, s2 = evaluate(fresh, t, Y)
     assert np.array_equal(acc, acc2) and np.array_equal(s, s2)
     assert np.mean(np.any(s[:, kf.R_FRICTION] != 0.0, axis=1)) > 0.5  # the states did stick
+
+
+def test_kept_factor_gives_what_a_new_factor_gives():
+    """Evaluations with the same struts sticking reuse the Cholesky factor: the same forces as a factor made anew."""
+    from taxi_sim.dynamics.compiled import evaluate, pack
+    from taxi_sim.dynamics.simulation import build_model
+    from taxi_sim.dynamics.trim import trim
+    from taxi_sim.inputs.scenario import load_scenario
+    from taxi_sim.kernels import airframe as kf
+    from taxi_sim.kernels import strut as strut_law
+
+    model = build_model(load_scenario(ROOT / "scenarios" / "benchmark-60kt-ramp.yaml"))
+    tr = trim(model)
+    P = pack(model, 2.0)
+    n = model.n
+    rng = np.random.default_rng(7)
+    B = 120
+    Y = np.zeros((B, 2 * n))
+    Y[:, :n] = np.asarray(tr.position) + 1e-3 * rng.standard_normal((B, n))
+    Y[:, n:] = 0.5 * strut_law.STICK_VELOCITY * rng.standard_normal((B, n))
+    t = rng.uniform(0.0, 2.0, B)
+    Y, t = np.repeat(Y, 3, axis=0), np.repeat(t, 3)  # each state thrice in a row: the later two keep the factor
+    acc, _, s = evaluate(P, t, Y)
+    assert P.gear.stick_flags[kf.F_CACHE, 0] > 0                  # a factor was kept
+    fresh = P._replace(gear=P.gear._replace(stick_work=np.zeros((0, 0)),
+                                            stick_flags=np.zeros((0, 0), dtype=np.int64)))
+    acc2, _, s2 = evaluate(fresh, t, Y)                         # a factor made at every solve
+    assert np.array_equal(acc, acc2) and np.array_equal(s, s2)
+    assert np.array_equal(acc[0::3], acc[1::3]) and np.array_equal(acc[0::3], acc[2::3])
+    assert np.mean(np.any(s[:, kf.R_FRICTION] != 0.0, axis=1)) > 0.5  # the states did stick

@@ -93,3 +93,44 @@ def test_stops_and_no_damping():
     assert force(o, o.stroke + 0.01, 0.0)[K.STOP] == pytest.approx(0.01 * k)
     out = force(o, 0.3, 1.0, damping=False)
     assert out[K.HYDRAULIC] == 0.0 and out[K.FRICTION] == 0.0 and out[K.TOTAL] == out[K.AIR]
+
+
+def _bisection_area(xs, ys, x):
+    """The metering-pin table's piecewise-linear area at x by plain bisection (held beyond the ends)."""
+    n = len(xs)
+    if n == 1 or x <= xs[0]:
+        return ys[0]
+    if x >= xs[-1]:
+        return ys[-1]
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if xs[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return ys[lo] + (x - xs[lo]) / (xs[hi] - xs[lo]) * (ys[hi] - ys[lo])
+
+
+@pytest.mark.parametrize("spacing", ["even", "uneven", "one row", "two rows"])
+def test_pin_area_is_the_bisection_interpolant_to_the_bit(spacing):
+    """The pin lookup's guessed-then-walked interval is the bisection's: the same area to the bit (S2)."""
+    rng = np.random.default_rng(11)
+    if spacing == "even":
+        xs = np.linspace(0.0, 22.5, 11) * IN
+    elif spacing == "uneven":
+        xs = np.cumsum(np.r_[0.0, rng.uniform(0.01, 3.0, 12) ** 3]) * IN   # steps from 1e-6 to 27 in
+    elif spacing == "one row":
+        xs = np.array([0.0])
+    else:
+        xs = np.array([2.0, 18.0]) * IN
+    pin = tuple((x, a, 0.5 * a) for x, a in zip(xs, rng.uniform(0.1, 0.4, len(xs)) * IN ** 2))
+    SP, PIN = K.pack_struts([Strut("s", 0.0, 0.0, 800.0, replace(OLEO, metering_pin=pin))], [STATIC])
+    span = xs[-1] - xs[0]
+    strokes = np.r_[xs, np.nextafter(xs, -np.inf), np.nextafter(xs, np.inf), xs[0] - 0.1, xs[-1] + 0.1,
+                    rng.uniform(xs[0] - 0.05 * span, xs[-1] + 0.05 * span, 400)]
+    n = int(SP[K.N_PIN, 0])
+    for row in (K.PIN_AREA_COMPRESSION, K.PIN_AREA_REBOUND):
+        for s in strokes:
+            got = K._pin_area(PIN, 0, row, n, SP[K.PIN_PER_STEP, 0], s)
+            assert got == _bisection_area(PIN[0, K.PIN_STROKE, :n], PIN[0, row, :n], s), (row, s)
