@@ -134,3 +134,11 @@ def test_pin_area_is_the_bisection_interpolant_to_the_bit(spacing):
         for s in strokes:
             got = K._pin_area(PIN, 0, row, n, SP[K.PIN_PER_STEP, 0], s)
             assert got == _bisection_area(PIN[0, K.PIN_STROKE, :n], PIN[0, row, :n], s), (row, s)
+
+
+def test_pin_area_of_a_nan_stroke_is_nan_compiled_and_plain():
+    """A non-finite stroke (a diverging run) gives a NaN area, not an error, in the kernel and its plain form."""
+    pin = tuple((x * IN, 0.3 * IN ** 2, 0.1 * IN ** 2) for x in (0.0, 5.0, 12.0, 20.0))
+    SP, PIN = K.pack_struts([Strut("s", 0.0, 0.0, 800.0, replace(OLEO, metering_pin=pin))], [STATIC])
+    for f in (K._pin_area, K._pin_area.py_func):
+        assert math.isnan(f(PIN, 0, K.PIN_AREA_COMPRESSION, 4, SP[K.PIN_PER_STEP, 0], math.nan))

@@ -70,8 +70,8 @@ def _pin_area(PIN, i, row, n, per_step, x):
         return PIN[i, row, 0]
     if x >= PIN[i, PIN_STROKE, n - 1]:
         return PIN[i, row, n - 1]
-    lo = int((x - PIN[i, PIN_STROKE, 0]) * per_step)
-    lo = min(max(lo, 0), n - 2)
+    g = (x - PIN[i, PIN_STROKE, 0]) * per_step
+    lo = int(g) if 0.0 <= g < n - 1 else (0 if g < 0.0 else n - 2)   # (a NaN stroke: n - 2, a NaN area)
     while lo > 0 and PIN[i, PIN_STROKE, lo] > x:
         lo -= 1
     while lo < n - 2 and PIN[i, PIN_STROKE, lo + 1] <= x:
