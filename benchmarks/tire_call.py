@@ -83,14 +83,36 @@ def load_reference_kernel(src: Path):
 def _loop(kmod, njit):
     """A numba loop calling ``kmod.pneumatic_one`` once per axle position, as the right-hand side calls it.
 
-    Each release's signature is followed: the window hint (``hints``) and the profile's crests (``crest``,
-    prepared once before the loop as the run's packing does) are passed when the kernel takes them.
+    Each release's signature is followed: the window hint (``hints``), the profile's crests (``crest``) and
+    its troughs and interior moment tables (``tables``), prepared once before the loop as the run's
+    packing does, are passed when the kernel takes them.
     """
     import inspect
 
     one = kmod.pneumatic_one
     params = inspect.signature(getattr(one, "py_func", one)).parameters
 
+    if "tables" in params:
+        @njit
+        def tabled(px, pz, crest, span, trough, tables, xs, zs, c, max_lost, gamma):
+            hints = np.zeros(1, dtype=np.int64)
+            total = 0.0
+            for i in range(xs.shape[0]):
+                r = one(px, pz, crest, span, trough, tables, hints, 0, xs[i], zs[i], c[0], c[1], c[2], c[3], c[4],
+                        c[5], c[6], c[7], max_lost, gamma)
+                total += r[0]
+            return total
+
+        ready = {}  # crests, troughs and moment tables, prepared once per profile (as pack does), not timed
+
+        def call_tabled(px, pz, xs, zs, c, ml, g):
+            key = (id(px), float(c[0]))
+            if key not in ready:
+                ready[key] = (kmod.window_crests(px, pz, 2.0 * c[0]),) + tuple(kmod.profile_tables(px, pz, 2.0 * c[0]))
+            crest, trough, tables = ready[key]
+            return tabled(px, pz, crest, 2.0 * c[0], trough, tables, xs, zs, c, ml, g)
+
+        return call_tabled
     if "crest" in params:
         @njit
         def loop(px, pz, crest, span, xs, zs, c, max_lost, gamma):

@@ -99,6 +99,7 @@ def test_window_crests_are_the_highest_vertex_of_each_window():
 def test_a_window_cut_by_its_crest_gives_every_output_of_the_whole_window():
     """Elements beyond |u| = sqrt(1 - v_max^2) cannot touch: skipping them changes no output bit."""
     from taxi_sim.kernels.tire import N_ROWS, pneumatic_one, window_crests
+    from taxi_sim.kernels.tiremoments import N_COLUMNS
 
     c = PneumaticTireSet([PneumaticTire(C130)]).coefficients
     k = [c.R0[0], c.rb[0], c.area_scale[0], c.volume_scale[0], c.force_scale[0], c.p_abs0[0], c.p_amb[0],
@@ -109,14 +110,15 @@ def test_a_window_cut_by_its_crest_gives_every_output_of_the_whole_window():
         span = 2.0 * c.R0[0]
         crest = window_crests(px, pz, span)
         none = np.empty(0)
+        no_tables = np.empty((0, N_COLUMNS))
         hints = np.zeros(2, dtype=np.int64)
         for x_s in rng.uniform(-4.0, 4.0, 300):
             z_s = np.interp(x_s, px, pz) + c.R0[0] - rng.uniform(-0.1, 0.45)
             if rng.uniform() < 0.1:  # the surface above the axle (the cut is off: v_max >= 0)
                 near = np.abs(px - x_s) < 0.5 * c.R0[0]
                 z_s = pz[near].max() - 0.02 if near.any() else z_s
-            whole = pneumatic_one(px, pz, none, span, hints, 0, x_s, z_s, *k, 0.9, 1.4)
-            cut = pneumatic_one(px, pz, crest, span, hints, 1, x_s, z_s, *k, 0.9, 1.4)
+            whole = pneumatic_one(px, pz, none, span, none, no_tables, hints, 0, x_s, z_s, *k, 0.9, 1.4)
+            cut = pneumatic_one(px, pz, crest, span, none, no_tables, hints, 1, x_s, z_s, *k, 0.9, 1.4)
             assert [cut[i] for i in range(N_ROWS)] == [whole[i] for i in range(N_ROWS)], x_s
             j = int(np.searchsorted(px, x_s - c.R0[0], side="right")) - 1
             seen["cut"] += crest[j] < z_s - 0.05 * c.R0[0]

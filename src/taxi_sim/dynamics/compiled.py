@@ -65,6 +65,28 @@ def pack_airframe(model) -> airframe.Airframe:
     return air
 
 
+def profile_tables(model, px, pz, lo, hi, span):
+    """The troughs and interior moment tables of each profile (kernels.tire.profile_tables), concatenated like px.
+
+    Only for the pneumatic model and profiles of more than ``kernels.PLAIN_SIZE`` vertices (a shorter
+    one has too few vertices under a footprint to pay for loading the compiled preparation) and at most
+    ``tiremoments.MAX_VERTICES`` (memory); a profile without tables has troughs of -inf (every
+    element explicitly), and with none at all the arrays are empty.
+    """
+    from ..kernels.tire import fill_profile_tables
+    from ..kernels.tiremoments import MAX_VERTICES, N_COLUMNS
+
+    spans = [(a, b) for a, b in sorted(set(zip(lo.tolist(), hi.tolist())))
+             if kernels.PLAIN_SIZE < b - a <= MAX_VERTICES]
+    if model.tire_model == "spring" or kernels.PYTHON or not spans:
+        return np.empty(0), np.empty((0, N_COLUMNS))
+    trough = np.full(len(px), -np.inf)
+    tables = np.zeros((len(px), N_COLUMNS))
+    for a, b in spans:
+        fill_profile_tables(px[a:b], pz[a:b], span, trough[a:b], tables[a:b])
+    return trough, tables
+
+
 def pack(model, duration: float = 0.0) -> airframe.Packed:
     """The model's parameters as the named structures the compiled functions take (for a run of ``duration``)."""
     from ..tire.pneumatic import GAMMA, MAX_LOST_VOLUME_FRACTION
@@ -93,13 +115,14 @@ def pack(model, duration: float = 0.0) -> airframe.Packed:
         for a, b in sorted(set(zip(lo.tolist(), hi.tolist()))):  # each profile once
             crests = kernels.plain(window_crests) if b - a <= kernels.PLAIN_SIZE else window_crests
             crest[a:b] = crests(px[a:b], pz[a:b], crest_span)
+    trough, tables = profile_tables(model, px, pz, lo, hi, crest_span)
     tp = airframe.Tires(spring=model.tire_model == "spring", strut=model.wheel_strut.astype(np.int64),
                         offset_x=model.wheel_offset_x.astype(float).copy(), p_lo=lo, p_hi=hi,
                         hint=np.zeros(nw, dtype=np.int64), px=px, pz=pz, crest=crest,
                         crest_span=crest_span,
                         coef=np.ascontiguousarray(coef), nodes_d=np.ascontiguousarray(nd, dtype=float),
                         nodes_f=np.ascontiguousarray(nf, dtype=float), slopes=np.ascontiguousarray(sl, dtype=float),
-                        max_lost=MAX_LOST_VOLUME_FRACTION, gamma=GAMMA)
+                        max_lost=MAX_LOST_VOLUME_FRACTION, gamma=GAMMA, trough=trough, tables=tables)
     mt, mx, mv, ma = model.motion.table()
     motion = airframe.Motion(t=mt, x=mx, v=mv, a=ma)
     roll = airframe.Longitudinal(**model.roll_constants())

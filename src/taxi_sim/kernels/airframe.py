@@ -21,6 +21,7 @@ from . import njit
 from . import strut as strut_law
 from .spd import solve_sub
 from .tire import N_ROWS, pneumatic_one, spring_one
+from .tiremoments import N_COLUMNS
 
 # Rows of the per-strut output array (strut_out): the strut law's parts (strut.TOTAL..STOP) after
 # stroke and stroke rate, then the sums of the strut's tire loads.
@@ -93,6 +94,9 @@ class Tires(NamedTuple):
     slopes: np.ndarray
     max_lost: float
     gamma: float
+    trough: np.ndarray = np.empty(0)  # kernels.tire.window_troughs of each profile, concatenated like px
+                                      # (-inf: no tables for that profile; empty: none at all)
+    tables: np.ndarray = np.empty((0, N_COLUMNS))  # kernels.tiremoments.moment_tables likewise
 
 
 class Motion(NamedTuple):
@@ -218,7 +222,8 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
         if W.spring:
             r = spring_one(px, pz, xw, zw, W.coef[0, w], W.nodes_d[w], W.nodes_f[w], W.slopes[w])
         else:
-            r = pneumatic_one(px, pz, W.crest[W.p_lo[w]:W.p_hi[w]], W.crest_span, W.hint, w, xw, zw,
+            r = pneumatic_one(px, pz, W.crest[W.p_lo[w]:W.p_hi[w]], W.crest_span, W.trough[W.p_lo[w]:W.p_hi[w]],
+                              W.tables[W.p_lo[w]:W.p_hi[w]], W.hint, w, xw, zw,
                               W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w], W.coef[4, w], W.coef[5, w],
                               W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
         calls[0] += 1

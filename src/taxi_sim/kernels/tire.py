@@ -19,6 +19,8 @@ import math
 
 import numpy as np
 from . import njit
+from .tiremoments import BLOCK, MAX_VERTICES, MIN_RUN, N_COLUMNS, ZONE_MARGIN, interior_nearest, interior_sums, last_before
+from .tiremoments import fill_moment_tables
 
 HAVE_NUMBA = True
 ENABLED = True
@@ -156,6 +158,32 @@ def window_crests(px, pz, span):
 
 
 @njit(cache=True)
+def window_troughs(px, pz, span):
+    """Per element j, the lowest vertex an axle window starting there can hold (:func:`window_crests` mirrored)."""
+    return -window_crests(px, -pz, span)
+
+
+@njit(cache=True)
+def profile_tables(px, pz, span):
+    """The troughs (:func:`window_troughs`) and the interior moment tables of a profile, for windows up to ``span``.
+
+    Prepared once per profile (beside :func:`window_crests`); the tables' blocks are at most
+    ``BLOCK`` of the span (R0 of the largest tire) long (:func:`~taxi_sim.kernels.tiremoments.moment_tables`).
+    """
+    trough = np.empty(px.shape[0])
+    tables = np.empty((px.shape[0], N_COLUMNS))
+    fill_profile_tables(px, pz, span, trough, tables)
+    return trough, tables
+
+
+@njit(cache=True)
+def fill_profile_tables(px, pz, span, trough, tables):
+    """:func:`profile_tables` written into ``trough`` (n,) and ``tables`` (n, N_COLUMNS) (no copies)."""
+    trough[:] = window_troughs(px, pz, span)
+    fill_moment_tables(px, pz, BLOCK * span, tables)
+
+
+@njit(cache=True)
 def _nearest(px, pz, j, x_right, x_s, z_s, inv):
     """The least R^2 from the axle to the elements from j to the last starting at or before x_right.
 
@@ -205,9 +233,11 @@ def _nearest(px, pz, j, x_right, x_s, z_s, inv):
 
 
 @njit(cache=True, inline="always")
-def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2):
+def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
     """Eqs. 5, 6, 11, 17 and 26-29 summed over the elements from j to the last starting at or before x_right.
 
+    The elements skip_lo..skip_hi-1 (interior elements summed by moments, see
+    :mod:`~taxi_sim.kernels.tiremoments`; none if skip_lo < 0) are passed over.
     Returns (A_v, A_u, lost-volume integral, F_bv, F_bu) non-dimensional, the least R^2 from the axle,
     and whether a section lies above the axle.
     """
@@ -223,6 +253,11 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2):
     vb_ = (pz[j] - z_s) * inv
     rb_ = ub_ * ub_ + vb_ * vb_
     while True:
+        if j == skip_lo:
+            j = skip_hi
+            ub_ = (px[j] - x_s) * inv
+            vb_ = (pz[j] - z_s) * inv
+            rb_ = ub_ * ub_ + vb_ * vb_
         u1 = ub_
         v1 = vb_
         pp = rb_
@@ -306,8 +341,8 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2):
 
 
 @njit(cache=True, inline="always")
-def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale, force_scale,
-                  p_abs0, p_amb, p_carcass, max_lost, gamma):
+def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale,
+                  force_scale, p_abs0, p_amb, p_carcass, max_lost, gamma):
     """One wheel of the pneumatic model; returns the N_ROWS values.
 
     Each profile element inside the window [x_s - R0, x_s + R0] clipped to the
@@ -331,6 +366,14 @@ def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_s
     |u| < sqrt(1 - v_max^2) can touch, and the others are not visited.  Out of
     contact the whole window is visited for the nearest distance, so every
     output is the one of the whole window.
+
+    ``trough`` (:func:`window_troughs`, the window's lowest vertex v_min) and
+    ``tables`` (:func:`~taxi_sim.kernels.tiremoments.moment_tables`; either
+    empty: none) certify the vertices with |u| < sqrt(1 - v_min^2) inside the
+    circle (R^2 <= u^2 + v_min^2); a run of at least ``MIN_RUN`` elements
+    between such vertices is summed by its moments in O(1), and only its
+    elements that can hold the nearest point are visited (deflection).  Not
+    when a vertex may lie within R_b (bottoming): then every element explicitly.
     """
     last = px.shape[0] - 2
     inv = 1.0 / r0
@@ -340,6 +383,9 @@ def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_s
     j = j0
     x_right = x_s + r0
     cut = False
+    ka = -1  # the interior run's first and last vertex (none: ka < 0)
+    kb = -1
+    v_max = 0.0
     if crest.shape[0] == px.shape[0] and 2.0 * r0 <= crest_span:
         v_max = (crest[j0] - z_s) * inv
         if v_max < 0.0:
@@ -350,7 +396,26 @@ def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_s
                 x_left = x_s - reach
                 while j < last and px[j + 1] <= x_left:
                     j += 1
-    av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2)
+                if tables.shape[0] == px.shape[0] and trough.shape[0] == px.shape[0] and -v_max > rbw + REACH_SLACK:
+                    v_min = (trough[j0] - z_s) * inv
+                    h2 = 1.0 - v_min * v_min - ZONE_MARGIN
+                    if h2 > 0.0:
+                        h = math.sqrt(h2) * r0
+                        k = j + 1
+                        while px[k] <= x_s - h:
+                            k += 1
+                        if px[k] < x_s + h:  # the guess: the left part's mean spacing over the zone
+                            k_end = last_before(px, k, x_s + h, k + int(2.0 * h * (k - j) / (px[k] - px[j])))
+                            if k_end - k >= MIN_RUN:
+                                ka = k
+                                kb = k_end
+    av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, ka, kb)
+    if ka >= 0:  # the interior run (Eqs. 5, 6, 11, 17 by moments), and its elements that can be nearest
+        iav, iau, ilost = interior_sums(px, pz, tables, 0.5 * BLOCK * crest_span, ka, kb, x_s, z_s, inv)
+        av += iav
+        au += iau
+        lost_int += ilost
+        dmin2 = interior_nearest(px, pz, ka, kb, x_s, z_s, inv, v_max, dmin2)
     if cut and not dmin2 < 1.0:  # no contact (no sections): the nearest distance over the whole window
         dmin2 = _nearest(px, pz, j0, x_s + r0, x_s, z_s, inv)
     area_v = max(area_scale * av, 0.0)  # never negative; rounding at grazing contact
@@ -373,15 +438,22 @@ def pneumatic_kernel(px, pz, xs, zs, R0, rb, area_scale, volume_scale, force_sca
                      p_carcass, max_lost, gamma, out):
     """The pneumatic model for n wheels into ``out`` (N_ROWS, n).
 
-    The profile's crests (:func:`window_crests`) are prepared when the batch
+    The profile's crests (:func:`window_crests`), troughs and moment tables
+    (:func:`profile_tables`) are prepared when the batch
     is at least a sixteenth of the profile's vertex count (so a call's cost
-    never grows with the profile's length); the outputs are the same either way.
+    never grows with the profile's length); the outputs are the same either way
+    (the moments to round-off).
     """
     hints = np.zeros(1, dtype=np.int64)  # each wheel's search starts at the previous wheel's window
     span = 2.0 * R0.max() if R0.shape[0] else 0.0
-    crest = window_crests(px, pz, span) if 16 * xs.shape[0] >= px.shape[0] else np.empty(0)
+    prepare = 16 * xs.shape[0] >= px.shape[0]
+    crest = window_crests(px, pz, span) if prepare else np.empty(0)
+    trough = np.empty(0)
+    tables = np.empty((0, N_COLUMNS))
+    if prepare and px.shape[0] <= MAX_VERTICES:
+        trough, tables = profile_tables(px, pz, span)
     for w in range(xs.shape[0]):
-        r = pneumatic_one(px, pz, crest, span, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
+        r = pneumatic_one(px, pz, crest, span, trough, tables, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
                           volume_scale[w], force_scale[w], p_abs0[w], p_amb[w], p_carcass[w], max_lost, gamma)
         for k in range(N_ROWS):
             out[k, w] = r[k]
