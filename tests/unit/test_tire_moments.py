@@ -115,7 +115,7 @@ def test_bottoming_and_grazing_windows_take_the_explicit_path():
             z_s = b.crest[j] + rbw * r0 * rng.uniform(0.5, 1.0)
         elif case == "grazing":  # the trough at or below the circle's lowest point: no certified zone
             j = int(np.searchsorted(px, x_s - r0, side="right")) - 1
-            z_s = b.trough[j] + r0 * rng.uniform(1.0, 1.001)
+            z_s = window_troughs(px, pz, 2.0 * r0)[j] + r0 * rng.uniform(1.0, 1.001)
         else:
             z_s = ground + rng.uniform(-0.05, 0.0)
         moments = b.rows(k, x_s, z_s, "moments")

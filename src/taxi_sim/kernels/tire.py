@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 from . import njit
-from .tiremoments import BLOCK, MAX_VERTICES, MIN_RUN, N_COLUMNS, ZONE_MARGIN, interior_nearest, interior_sums, last_before
+from .tiremoments import BLOCK, DENSE_WINDOW, MAX_VERTICES, N_COLUMNS, interior_nearest, interior_run, interior_sums
 from .tiremoments import fill_moment_tables
 
 HAVE_NUMBA = True
@@ -178,8 +178,21 @@ def profile_tables(px, pz, span):
 
 @njit(cache=True)
 def fill_profile_tables(px, pz, span, trough, tables):
-    """:func:`profile_tables` written into ``trough`` (n,) and ``tables`` (n, N_COLUMNS) (no copies)."""
+    """:func:`profile_tables` written into ``trough`` (n,) and ``tables`` (n, N_COLUMNS) (no copies).
+
+    A window holding fewer than ``DENSE_WINDOW`` vertices gets a trough of -inf: its interior run
+    would be too short to pay for the moments, and the kernel then skips the search for it (one
+    comparison; every element explicitly).
+    """
     trough[:] = window_troughs(px, pz, span)
+    n = px.shape[0]
+    k = 0
+    for j in range(n):  # k: the first vertex beyond the window of element j (as window_crests)
+        reach = px[min(j + 1, n - 1)] + span
+        while k < n and not (k > 0 and px[k - 1] > reach):
+            k += 1
+        if k - j < DENSE_WINDOW:
+            trough[j] = -np.inf
     fill_moment_tables(px, pz, BLOCK * span, tables)
 
 
@@ -252,12 +265,8 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
     ub_ = (px[j] - x_s) * inv
     vb_ = (pz[j] - z_s) * inv
     rb_ = ub_ * ub_ + vb_ * vb_
+    j_stop = skip_lo - 1 if skip_lo >= 0 else last  # the last element before the skipped run, or the last
     while True:
-        if j == skip_lo:
-            j = skip_hi
-            ub_ = (px[j] - x_s) * inv
-            vb_ = (pz[j] - z_s) * inv
-            rb_ = ub_ * ub_ + vb_ * vb_
         u1 = ub_
         v1 = vb_
         pp = rb_
@@ -335,8 +344,16 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
                                 rm = 1.0
                             fbv_n += -fb * vm / rm  # Eq. 29a
                             fbu_n += fb * um / rm   # Eq. 29b
-        if j > last or px[j] > x_right:
-            break
+        if j > j_stop or px[j] > x_right:
+            if j != skip_lo or j > last:
+                break
+            j = skip_hi  # over the skipped run, on to its last vertex's element
+            j_stop = last
+            ub_ = (px[j] - x_s) * inv
+            vb_ = (pz[j] - z_s) * inv
+            rb_ = ub_ * ub_ + vb_ * vb_
+            if j > last or px[j] > x_right:
+                break
     return av, au, lost_int, fbv_n, fbu_n, dmin2, above
 
 
@@ -396,19 +413,9 @@ def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s,
                 x_left = x_s - reach
                 while j < last and px[j + 1] <= x_left:
                     j += 1
-                if tables.shape[0] == px.shape[0] and trough.shape[0] == px.shape[0] and -v_max > rbw + REACH_SLACK:
-                    v_min = (trough[j0] - z_s) * inv
-                    h2 = 1.0 - v_min * v_min - ZONE_MARGIN
-                    if h2 > 0.0:
-                        h = math.sqrt(h2) * r0
-                        k = j + 1
-                        while px[k] <= x_s - h:
-                            k += 1
-                        if px[k] < x_s + h:  # the guess: the left part's mean spacing over the zone
-                            k_end = last_before(px, k, x_s + h, k + int(2.0 * h * (k - j) / (px[k] - px[j])))
-                            if k_end - k >= MIN_RUN:
-                                ka = k
-                                kb = k_end
+                if (tables.shape[0] == px.shape[0] and trough.shape[0] == px.shape[0] and -v_max > rbw + REACH_SLACK
+                        and trough[j0] > -math.inf):  # no vertex within R_b: no bottoming
+                    ka, kb = interior_run(px, trough[j0], j, x_s, z_s, r0)
     av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, ka, kb)
     if ka >= 0:  # the interior run (Eqs. 5, 6, 11, 17 by moments), and its elements that can be nearest
         iav, iau, ilost = interior_sums(px, pz, tables, 0.5 * BLOCK * crest_span, ka, kb, x_s, z_s, inv)

@@ -37,7 +37,12 @@ N_COLUMNS = 1 + len(MONOMIALS)
 MAX_VERTICES = 2_000_000
 
 #: Least number of interior elements summed by moments (fewer: the explicit per-element sum is cheaper).
-MIN_RUN = 6
+MIN_RUN = 12
+
+#: Least number of vertices in a window (2 R0 of the largest tire) for the kernel to look for an
+#: interior run there (:func:`taxi_sim.kernels.tire.fill_profile_tables`): a certified zone spans about
+#: half the window at the usual deflections, so sparser windows would rarely reach MIN_RUN.
+DENSE_WINDOW = 2 * MIN_RUN
 
 #: Relative margin on the certified zone's half width squared (far above the rounding of R^2 near 1).
 ZONE_MARGIN = 1e-9
@@ -311,3 +316,29 @@ def last_before(px, k, x, guess):
         else:
             hi = mid
     return lo
+
+
+@njit(cache=True)
+def interior_run(px, trough, j, x_s, z_s, r0):
+    """The certified interior run (ka, kb) of vertices, or (-1, -1): fewer than MIN_RUN elements.
+
+    ``trough`` is the window's lowest vertex (v_min = (trough - z_s) / R0 below the axle) and j the
+    first element the crest cut keeps.  Every vertex with |u| < sqrt(1 - v_min^2) lies inside the
+    tire circle (R^2 = u^2 + v^2 <= u^2 + v_min^2, with a relative margin), and so does each
+    element between two of them (the disc is convex): ka is the first such vertex, kb the last.
+    """
+    v_min = (trough - z_s) / r0
+    h2 = 1.0 - v_min * v_min - ZONE_MARGIN
+    if h2 <= 0.0:
+        return -1, -1
+    h = math.sqrt(h2) * r0
+    k = j + 1
+    while px[k] <= x_s - h:
+        k += 1
+    if px[k] >= x_s + h:
+        return -1, -1
+    # the last vertex within the zone, galloping from a guess: the left part's mean spacing
+    kb = last_before(px, k, x_s + h, k + int(2.0 * h * (k - j) / (px[k] - px[j])))
+    if kb - k < MIN_RUN:
+        return -1, -1
+    return k, kb
