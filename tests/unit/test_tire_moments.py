@@ -49,7 +49,7 @@ class Batch:
         self.crest = window_crests(px, pz, span)
         self.trough, self.tab = profile_tables(px, pz, span)
         self.bad = self.tab.copy()
-        self.bad[:, 1:] *= 2.0
+        self.bad[:, 1:tm.X_ORIGIN] *= 2.0  # the moments
 
     def rows(self, k, x_s, z_s, which):
         trough, tab = {"explicit": (NONE, NO_TABLES), "moments": (self.trough, self.tab),
@@ -171,7 +171,8 @@ def test_moment_tables_hold_the_prefix_integrals_of_each_block():
             for m, (p, q) in enumerate(tm.MONOMIALS):
                 poly = P.polymul(P.polypow(xi, p), P.polypow(ze, q))
                 want[m] += (x[f + 1] - x[f]) * P.polyval(1.0, P.polyint(poly))
-        np.testing.assert_allclose(tab[e, 1:], want, rtol=1e-12, atol=1e-15, err_msg=str(e))
+        np.testing.assert_allclose(tab[e, 1:tm.X_ORIGIN], want, rtol=1e-12, atol=1e-15, err_msg=str(e))
+        assert tab[e, tm.X_ORIGIN] == x_o[e]
 
 
 def test_profiles_get_tables_only_where_they_pay_and_fit():

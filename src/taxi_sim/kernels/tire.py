@@ -418,7 +418,7 @@ def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s,
                     ka, kb = interior_run(px, trough[j0], j, x_s, z_s, r0)
     av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, ka, kb)
     if ka >= 0:  # the interior run (Eqs. 5, 6, 11, 17 by moments), and its elements that can be nearest
-        iav, iau, ilost = interior_sums(px, pz, tables, 0.5 * BLOCK * crest_span, ka, kb, x_s, z_s, inv)
+        iav, iau, ilost = interior_sums(px, pz, tables, ka, kb, x_s, z_s, inv)
         av += iav
         au += iau
         lost_int += ilost

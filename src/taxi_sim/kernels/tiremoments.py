@@ -27,10 +27,12 @@ import numpy as np
 from . import njit
 
 #: The monomials (p, q) of xi^p zeta^q whose moments INT xi^p zeta^q dx are kept, in column order
-#: (column 0 of the table is the index of the element's block origin).
+#: (from column 1; column 0 holds the block's first vertex, the last column its origin's x).
 MONOMIALS = ((0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (0, 1), (1, 1), (2, 1), (3, 1), (4, 1),
              (0, 2), (1, 2), (2, 2), (0, 3), (1, 3), (2, 3), (0, 4), (0, 5))
-N_COLUMNS = 1 + len(MONOMIALS)
+#: Columns of a table row: the block's first vertex, the prefix moments, the block origin's x.
+N_COLUMNS = 2 + len(MONOMIALS)
+X_ORIGIN = N_COLUMNS - 1
 
 #: Profiles with more vertices than this get no tables (the explicit sum over elements; memory:
 #: the tables take N_COLUMNS doubles a vertex).
@@ -62,12 +64,6 @@ _W1 = 8.0 / 18.0
 BLOCK = 0.5
 
 
-@njit(cache=True, inline="always")
-def block_origin(px, pz, s, half):
-    """The origin (x_o, z_o) of the block whose first vertex is s and half length ``half``: (px[s] + half, pz[s])."""
-    return px[s] + half, pz[s]
-
-
 @njit(cache=True)
 def moment_tables(px, pz, block_length):
     """The tables of :func:`fill_moment_tables`, in a new (len(px), N_COLUMNS) array."""
@@ -81,10 +77,10 @@ def fill_moment_tables(px, pz, block_length, tab):
     """Per vertex e: its block's first vertex and the prefix sums, within the block, of each element's moments.
 
     Element e runs from vertex e to e + 1; it belongs to the block of vertex e, whose first
-    vertex is s and origin :func:`block_origin` (xi = x - x_o, zeta = z - z_o).  A block ends
-    before the first vertex more than ``block_length`` beyond px[s] or half of it above or below
-    pz[s].  Row e holds ``s`` and, for each monomial of :data:`MONOMIALS`, the sum over elements
-    s..e of INT xi^p zeta^q dx (exact: 3-point Gauss-Legendre of a degree <= 5 polynomial).  The
+    vertex is s and origin (x_o, z_o) = (px[s] + block_length / 2, pz[s]) (xi = x - x_o,
+    zeta = z - z_o).  A block ends before the first vertex more than ``block_length`` beyond px[s]
+    or half of it above or below pz[s].  Row e holds ``s``, for each monomial of
+    :data:`MONOMIALS` the sum over elements s..e of INT xi^p zeta^q dx, and x_o (last column) (exact: 3-point Gauss-Legendre of a degree <= 5 polynomial).  The
     last row (no element) repeats the one before it.  Linear in the profile's length.  Written
     into ``tab`` (len(px), N_COLUMNS).
     """
@@ -97,12 +93,14 @@ def fill_moment_tables(px, pz, block_length, tab):
         if e > 0 and (px[e] - px[s] > block_length or abs(pz[e] - pz[s]) > half):
             s = e
         tab[e, 0] = s
+        x_o = px[s] + half
+        z_o = pz[s]
+        tab[e, X_ORIGIN] = x_o
         if e == n - 1:
             if e > 0 and s < e:
-                for m in range(1, N_COLUMNS):
+                for m in range(1, X_ORIGIN):
                     tab[e, m] = tab[e - 1, m]
             break
-        x_o, z_o = block_origin(px, pz, s, half)
         xa = px[e] - x_o
         za = pz[e] - z_o
         dx = px[e + 1] - px[e]
@@ -141,13 +139,13 @@ def fill_moment_tables(px, pz, block_length, tab):
 
 
 @njit(cache=True)
-def interior_sums(px, pz, tab, half, ka, kb, x_s, z_s, inv):
+def interior_sums(px, pz, tab, ka, kb, x_s, z_s, inv):
     """(A_v, A_u, lost-volume integral) non-dimensional over the interior elements ka..kb-1 (Eqs. 5, 6, 11, 17).
 
     The same quantities as :func:`taxi_sim.kernels.tire._sections` sums element by element
     (``du W``, ``dv W``, ``du Vi``), from the prefix moments ``tab`` (:func:`moment_tables`):
     per block the run touches, one difference of two rows and one polynomial in the axle's
-    position relative to the block's origin (``half``: the tables' half block length).
+    position relative to the block's origin.
     """
     i1 = 0.0   # INT (X^2 + Z^2)^2 dx
     k2 = 0.0   # INT (4 X^3 Z + 4/3 X Z^3) dx
@@ -181,9 +179,8 @@ def interior_sums(px, pz, tab, half, ka, kb, x_s, z_s, inv):
         m04 = h[17] - f * g[17]
         m05 = h[18] - f * g[18]
         # X = xi + a, Z = zeta + c (a, c: the block's origin relative to the axle)
-        x_o, z_o = block_origin(px, pz, s, half)
-        a = x_o - x_s
-        c = z_o - z_s
+        a = h[X_ORIGIN] - x_s
+        c = pz[s] - z_s
         c2 = c * c
         c3 = c2 * c
         # S_pk = INT xi^p Z^k dx (binomial shift in zeta)
@@ -332,10 +329,11 @@ def interior_run(px, trough, j, x_s, z_s, r0):
     if h2 <= 0.0:
         return -1, -1
     h = math.sqrt(h2) * r0
+    last = px.shape[0] - 1
     k = j + 1
-    while px[k] <= x_s - h:
+    while k < last and px[k] <= x_s - h:
         k += 1
-    if px[k] >= x_s + h:
+    if not (x_s - h < px[k] < x_s + h):
         return -1, -1
     # the last vertex within the zone, galloping from a guess: the left part's mean spacing
     kb = last_before(px, k, x_s + h, k + int(2.0 * h * (k - j) / (px[k] - px[j])))
