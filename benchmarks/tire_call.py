@@ -64,14 +64,17 @@ def _ptr(a):
 
 
 def load_reference_kernel(src: Path):
-    """The previous release's tire kernel module, loaded from its file (it needs numpy and numba only)."""
+    """The previous release's tire kernel module, loaded from its file (it needs numpy and numba only).
+
+    Its sibling kernel modules (``from .tiremoments import ...``) load from the same folder.
+    """
     import types
 
     from numba import njit
 
     path = src / "taxi_sim" / "kernels" / "tire.py"
     pkg = types.ModuleType("reference_kernels")  # its ``from . import njit``: numba's, uncached
-    pkg.__path__ = []
+    pkg.__path__ = [str(path.parent)]
     pkg.njit = lambda *a, **k: njit(*a, **{**k, "cache": False})
     sys.modules["reference_kernels"] = pkg
     spec = importlib.util.spec_from_file_location("reference_kernels.tire", path)

@@ -5,8 +5,8 @@ import pytest
 
 from oracles.tire_pneumatic import pneumatic_loads
 from taxi_sim.kernels import tiremoments as tm
-from taxi_sim.kernels.tire import (N_ROWS, level_ends, pneumatic_one, profile_tables, window_crests,
-                                   window_troughs)
+from taxi_sim.kernels.tire import N_ROWS, level_ends, pneumatic_one
+from taxi_sim.kernels.tireprofile import profile_tables, window_crests, window_troughs
 from taxi_sim.tire import PneumaticTire, TireParameters
 from taxi_sim.tire.pneumatic import PneumaticTireSet
 

@@ -66,14 +66,14 @@ def pack_airframe(model) -> airframe.Airframe:
 
 
 def profile_tables(model, px, pz, lo, hi, span):
-    """The troughs and interior moment tables of each profile (kernels.tire.profile_tables), concatenated like px.
+    """The troughs and interior moment tables of each profile (kernels.tireprofile.profile_tables), concatenated like px.
 
     Only for the pneumatic model and profiles of more than ``kernels.PLAIN_SIZE`` vertices (a shorter
     one has too few vertices under a footprint to pay for loading the compiled preparation) and at most
     ``tiremoments.MAX_VERTICES`` (memory); a profile without tables has troughs of -inf (every
     element explicitly), and with none at all the arrays are empty.
     """
-    from ..kernels.tire import fill_profile_tables
+    from ..kernels.tireprofile import fill_profile_tables
     from ..kernels.tiremoments import MAX_VERTICES, N_COLUMNS
 
     spans = [(a, b) for a, b in sorted(set(zip(lo.tolist(), hi.tolist())))

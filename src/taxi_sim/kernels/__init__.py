@@ -25,7 +25,7 @@ from pathlib import Path
 #: would cost more than the evaluations).  Set only through :func:`use_python`.
 PYTHON = False
 
-_KERNELS = ("airframe", "dopri", "spd", "steppeaks", "strut", "tire", "tiremoments", "window")
+_KERNELS = ("airframe", "dopri", "spd", "steppeaks", "strut", "tire", "tiremoments", "tireprofile", "window")
 
 
 def use_python() -> bool:

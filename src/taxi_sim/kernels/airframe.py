@@ -85,7 +85,7 @@ class Tires(NamedTuple):
     hint: np.ndarray              # (n_wheels,) int64 each wheel's last window start (kernels.tire.window_start)
     px: np.ndarray                # every profile's vertices, concatenated, level beyond each end
     pz: np.ndarray
-    crest: np.ndarray             # kernels.tire.window_crests of each profile (concatenated like px)
+    crest: np.ndarray             # kernels.tireprofile.window_crests of each profile (concatenated like px)
     crest_span: float             # the window width those crests hold: 2 R0 of the largest tire
     coef: np.ndarray              # (8, n_wheels) pneumatic constants (R0, R_b/R0, area, volume, force scales,
                                   # P0 + Pa, Pa, carcass shift); spring: row 0 = R0
@@ -94,7 +94,7 @@ class Tires(NamedTuple):
     slopes: np.ndarray
     max_lost: float
     gamma: float
-    trough: np.ndarray = np.empty(0)  # kernels.tire.window_troughs of each profile, concatenated like px
+    trough: np.ndarray = np.empty(0)  # kernels.tireprofile.window_troughs of each profile, concatenated like px
                                       # (-inf: no tables for that profile; empty: none at all)
     tables: np.ndarray = np.empty((0, N_COLUMNS))  # kernels.tiremoments.moment_tables likewise
 

@@ -19,8 +19,8 @@ import math
 
 import numpy as np
 from . import njit
-from .tiremoments import BLOCK, DENSE_WINDOW, MAX_VERTICES, N_COLUMNS, interior_nearest, interior_run, interior_sums
-from .tiremoments import fill_moment_tables
+from .tiremoments import MAX_VERTICES, N_COLUMNS, interior_nearest, interior_run, interior_sums
+from .tireprofile import profile_tables, window_crests
 
 HAVE_NUMBA = True
 ENABLED = True
@@ -125,75 +125,6 @@ def _section(a, b, c, v0, dv):
 #: Slack added to the reach of a window cut by the crest (non-dimensional, see pneumatic_one): far
 #: above the rounding of R^2 near 1 (1e-16), far below any element length that matters.
 REACH_SLACK = 1e-9
-
-
-@njit(cache=True)
-def window_crests(px, pz, span):
-    """Per element j, the highest vertex an axle window starting there can hold (prepared once per profile).
-
-    ``crest[j] = max(pz[j..k])`` with k the first vertex beyond ``px[j + 1] + span``
-    (the last vertex if none): a window of width at most ``span`` (2 R0 of
-    the largest tire on the profile) whose first element is j
-    (:func:`window_start`) has all its vertices in j..k.  One pass with a
-    monotone queue, so the cost is linear in the profile's length.
-    """
-    n = px.shape[0]
-    crest = np.empty(n)
-    queue = np.empty(n, dtype=np.int64)  # vertices of falling elevation, the window's maximum first
-    head = 0
-    tail = 0
-    k = 0  # next vertex to enter
-    for j in range(n):
-        reach = px[min(j + 1, n - 1)] + span
-        while k < n and not (k > 0 and px[k - 1] > reach):  # up to and with the first vertex beyond
-            while tail > head and pz[queue[tail - 1]] <= pz[k]:
-                tail -= 1
-            queue[tail] = k
-            tail += 1
-            k += 1
-        while queue[head] < j:
-            head += 1
-        crest[j] = pz[queue[head]]
-    return crest
-
-
-@njit(cache=True)
-def window_troughs(px, pz, span):
-    """Per element j, the lowest vertex an axle window starting there can hold (:func:`window_crests` mirrored)."""
-    return -window_crests(px, -pz, span)
-
-
-@njit(cache=True)
-def profile_tables(px, pz, span):
-    """The troughs (:func:`window_troughs`) and the interior moment tables of a profile, for windows up to ``span``.
-
-    Prepared once per profile (beside :func:`window_crests`); the tables' blocks are at most
-    ``BLOCK`` of the span (R0 of the largest tire) long (:func:`~taxi_sim.kernels.tiremoments.moment_tables`).
-    """
-    trough = np.empty(px.shape[0])
-    tables = np.empty((px.shape[0], N_COLUMNS))
-    fill_profile_tables(px, pz, span, trough, tables)
-    return trough, tables
-
-
-@njit(cache=True)
-def fill_profile_tables(px, pz, span, trough, tables):
-    """:func:`profile_tables` written into ``trough`` (n,) and ``tables`` (n, N_COLUMNS) (no copies).
-
-    A window holding fewer than ``DENSE_WINDOW`` vertices gets a trough of -inf: its interior run
-    would be too short to pay for the moments, and the kernel then skips the search for it (one
-    comparison; every element explicitly).
-    """
-    trough[:] = window_troughs(px, pz, span)
-    n = px.shape[0]
-    k = 0
-    for j in range(n):  # k: the first vertex beyond the window of element j (as window_crests)
-        reach = px[min(j + 1, n - 1)] + span
-        while k < n and not (k > 0 and px[k - 1] > reach):
-            k += 1
-        if k - j < DENSE_WINDOW:
-            trough[j] = -np.inf
-    fill_moment_tables(px, pz, BLOCK * span, tables)
 
 
 @njit(cache=True)
@@ -384,7 +315,7 @@ def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s,
     contact the whole window is visited for the nearest distance, so every
     output is the one of the whole window.
 
-    ``trough`` (:func:`window_troughs`, the window's lowest vertex v_min) and
+    ``trough`` (:func:`~taxi_sim.kernels.tireprofile.window_troughs`, the window's lowest vertex v_min) and
     ``tables`` (:func:`~taxi_sim.kernels.tiremoments.moment_tables`; either
     empty: none) certify the vertices with |u| < sqrt(1 - v_min^2) inside the
     circle (R^2 <= u^2 + v_min^2); a run of at least ``MIN_RUN`` elements
