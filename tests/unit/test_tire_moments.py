@@ -85,6 +85,30 @@ def test_moments_give_every_output_row_of_the_explicit_sum(seed):
     assert used > 300, used  # the moments were used (corrupting them changes the outputs)
 
 
+def test_moments_with_vertical_faces_and_repeated_vertices_inside_the_footprint():
+    """Steps (two vertices at one x) and zero-length elements in the interior run: the same rows."""
+    rng = np.random.default_rng(5)
+    k = constants(C130)
+    r0 = k[0]
+    used = 0
+    for _ in range(6):
+        dx = rng.choice([0.0, 0.01, 0.02], size=400, p=[0.15, 0.45, 0.4])
+        x = 1000.0 + np.concatenate([[0.0], np.cumsum(dx)])
+        step = rng.normal(0.0, 0.003, len(x))
+        step[1:][(dx == 0.0) & (rng.uniform(size=len(dx)) < 0.3)] = 0.0  # some repeated vertices
+        z = np.cumsum(step)
+        assert np.any((dx == 0.0) & (step[1:] != 0.0)) and np.any((dx == 0.0) & (step[1:] == 0.0))
+        px, pz = level_ends(x, z, (x[0], x[-1]))
+        b = Batch(px, pz, 2.0 * r0)
+        for x_s in rng.uniform(x[0] + 1.0, x[-1] - 1.0, 60):
+            z_s = np.interp(x_s, px, pz) + r0 - rng.uniform(0.05, 0.3) * r0
+            explicit = b.rows(k, x_s, z_s, "explicit")
+            moments = b.rows(k, x_s, z_s, "moments")
+            assert_rows_close(moments, explicit, 2e-13)
+            used += not np.array_equal(b.rows(k, x_s, z_s, "corrupt"), moments)
+    assert used > 300, used
+
+
 def test_moments_against_the_numpy_oracle_on_a_dense_profile():
     """The batch route (tables prepared) against tests/oracles at the oracle test's tolerances."""
     rng = np.random.default_rng(4)
