@@ -336,7 +336,8 @@ def interior_run(px, trough, j, x_s, z_s, r0):
     if not (x_s - h < px[k] < x_s + h):
         return -1, -1
     # the last vertex within the zone, galloping from a guess: the left part's mean spacing
-    kb = last_before(px, k, x_s + h, k + int(2.0 * h * (k - j) / (px[k] - px[j])))
+    per_metre = (k - j) / (px[k] - px[j]) if px[k] > px[j] else 0.0
+    kb = last_before(px, k, x_s + h, k + int(min(2.0 * h * per_metre, float(last))))
     if kb - k < MIN_RUN:
         return -1, -1
     return k, kb
