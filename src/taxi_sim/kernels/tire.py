@@ -19,6 +19,8 @@ import math
 
 import numpy as np
 from . import njit
+from .tiremoments import MAX_VERTICES, N_COLUMNS, interior_nearest, interior_run, interior_sums
+from .tireprofile import profile_tables, window_crests
 
 HAVE_NUMBA = True
 ENABLED = True
@@ -126,36 +128,6 @@ REACH_SLACK = 1e-9
 
 
 @njit(cache=True)
-def window_crests(px, pz, span):
-    """Per element j, the highest vertex an axle window starting there can hold (prepared once per profile).
-
-    ``crest[j] = max(pz[j..k])`` with k the first vertex beyond ``px[j + 1] + span``
-    (the last vertex if none): a window of width at most ``span`` (2 R0 of
-    the largest tire on the profile) whose first element is j
-    (:func:`window_start`) has all its vertices in j..k.  One pass with a
-    monotone queue, so the cost is linear in the profile's length.
-    """
-    n = px.shape[0]
-    crest = np.empty(n)
-    queue = np.empty(n, dtype=np.int64)  # vertices of falling elevation, the window's maximum first
-    head = 0
-    tail = 0
-    k = 0  # next vertex to enter
-    for j in range(n):
-        reach = px[min(j + 1, n - 1)] + span
-        while k < n and not (k > 0 and px[k - 1] > reach):  # up to and with the first vertex beyond
-            while tail > head and pz[queue[tail - 1]] <= pz[k]:
-                tail -= 1
-            queue[tail] = k
-            tail += 1
-            k += 1
-        while queue[head] < j:
-            head += 1
-        crest[j] = pz[queue[head]]
-    return crest
-
-
-@njit(cache=True)
 def _nearest(px, pz, j, x_right, x_s, z_s, inv):
     """The least R^2 from the axle to the elements from j to the last starting at or before x_right.
 
@@ -205,9 +177,11 @@ def _nearest(px, pz, j, x_right, x_s, z_s, inv):
 
 
 @njit(cache=True, inline="always")
-def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2):
+def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
     """Eqs. 5, 6, 11, 17 and 26-29 summed over the elements from j to the last starting at or before x_right.
 
+    The elements skip_lo..skip_hi-1 (interior elements summed by moments, see
+    :mod:`~taxi_sim.kernels.tiremoments`; none if skip_lo < 0) are passed over.
     Returns (A_v, A_u, lost-volume integral, F_bv, F_bu) non-dimensional, the least R^2 from the axle,
     and whether a section lies above the axle.
     """
@@ -222,6 +196,7 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2):
     ub_ = (px[j] - x_s) * inv
     vb_ = (pz[j] - z_s) * inv
     rb_ = ub_ * ub_ + vb_ * vb_
+    j_stop = skip_lo - 1 if skip_lo >= 0 else last  # the last element before the skipped run, or the last
     while True:
         u1 = ub_
         v1 = vb_
@@ -300,14 +275,22 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2):
                                 rm = 1.0
                             fbv_n += -fb * vm / rm  # Eq. 29a
                             fbu_n += fb * um / rm   # Eq. 29b
-        if j > last or px[j] > x_right:
-            break
+        if j > j_stop or px[j] > x_right:
+            if j != skip_lo or j > last:
+                break
+            j = skip_hi  # over the skipped run, on to its last vertex's element
+            j_stop = last
+            ub_ = (px[j] - x_s) * inv
+            vb_ = (pz[j] - z_s) * inv
+            rb_ = ub_ * ub_ + vb_ * vb_
+            if j > last or px[j] > x_right:
+                break
     return av, au, lost_int, fbv_n, fbu_n, dmin2, above
 
 
 @njit(cache=True, inline="always")
-def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale, force_scale,
-                  p_abs0, p_amb, p_carcass, max_lost, gamma):
+def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale,
+                  force_scale, p_abs0, p_amb, p_carcass, max_lost, gamma):
     """One wheel of the pneumatic model; returns the N_ROWS values.
 
     Each profile element inside the window [x_s - R0, x_s + R0] clipped to the
@@ -331,6 +314,14 @@ def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_s
     |u| < sqrt(1 - v_max^2) can touch, and the others are not visited.  Out of
     contact the whole window is visited for the nearest distance, so every
     output is the one of the whole window.
+
+    ``trough`` (:func:`~taxi_sim.kernels.tireprofile.window_troughs`, the window's lowest vertex v_min) and
+    ``tables`` (:func:`~taxi_sim.kernels.tiremoments.moment_tables`; either
+    empty: none) certify the vertices with |u| < sqrt(1 - v_min^2) inside the
+    circle (R^2 <= u^2 + v_min^2); a run of at least ``MIN_RUN`` elements
+    between such vertices is summed by its moments in O(1), and only its
+    elements that can hold the nearest point are visited (deflection).  Not
+    when a vertex may lie within R_b (bottoming): then every element explicitly.
     """
     last = px.shape[0] - 2
     inv = 1.0 / r0
@@ -340,6 +331,9 @@ def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_s
     j = j0
     x_right = x_s + r0
     cut = False
+    ka = -1  # the interior run's first and last vertex (none: ka < 0)
+    kb = -1
+    v_max = 0.0
     if crest.shape[0] == px.shape[0] and 2.0 * r0 <= crest_span:
         v_max = (crest[j0] - z_s) * inv
         if v_max < 0.0:
@@ -350,7 +344,16 @@ def pneumatic_one(px, pz, crest, crest_span, hints, w, x_s, z_s, r0, rbw, area_s
                 x_left = x_s - reach
                 while j < last and px[j + 1] <= x_left:
                     j += 1
-    av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2)
+                if (tables.shape[0] == px.shape[0] and trough.shape[0] == px.shape[0] and -v_max > rbw + REACH_SLACK
+                        and trough[j0] > -math.inf):  # no vertex within R_b: no bottoming
+                    ka, kb = interior_run(px, trough[j0], j, x_s, z_s, r0)
+    av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, ka, kb)
+    if ka >= 0:  # the interior run (Eqs. 5, 6, 11, 17 by moments), and its elements that can be nearest
+        iav, iau, ilost = interior_sums(px, pz, tables, ka, kb, x_s, z_s, inv)
+        av += iav
+        au += iau
+        lost_int += ilost
+        dmin2 = interior_nearest(px, pz, ka, kb, x_s, z_s, inv, v_max, dmin2)
     if cut and not dmin2 < 1.0:  # no contact (no sections): the nearest distance over the whole window
         dmin2 = _nearest(px, pz, j0, x_s + r0, x_s, z_s, inv)
     area_v = max(area_scale * av, 0.0)  # never negative; rounding at grazing contact
@@ -373,15 +376,22 @@ def pneumatic_kernel(px, pz, xs, zs, R0, rb, area_scale, volume_scale, force_sca
                      p_carcass, max_lost, gamma, out):
     """The pneumatic model for n wheels into ``out`` (N_ROWS, n).
 
-    The profile's crests (:func:`window_crests`) are prepared when the batch
+    The profile's crests (:func:`window_crests`), troughs and moment tables
+    (:func:`profile_tables`) are prepared when the batch
     is at least a sixteenth of the profile's vertex count (so a call's cost
-    never grows with the profile's length); the outputs are the same either way.
+    never grows with the profile's length); the outputs are the same either way
+    (the moments to round-off).
     """
     hints = np.zeros(1, dtype=np.int64)  # each wheel's search starts at the previous wheel's window
     span = 2.0 * R0.max() if R0.shape[0] else 0.0
-    crest = window_crests(px, pz, span) if 16 * xs.shape[0] >= px.shape[0] else np.empty(0)
+    prepare = 16 * xs.shape[0] >= px.shape[0]
+    crest = window_crests(px, pz, span) if prepare else np.empty(0)
+    trough = np.empty(0)
+    tables = np.empty((0, N_COLUMNS))
+    if prepare and px.shape[0] <= MAX_VERTICES:
+        trough, tables = profile_tables(px, pz, span)
     for w in range(xs.shape[0]):
-        r = pneumatic_one(px, pz, crest, span, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
+        r = pneumatic_one(px, pz, crest, span, trough, tables, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
                           volume_scale[w], force_scale[w], p_abs0[w], p_amb[w], p_carcass[w], max_lost, gamma)
         for k in range(N_ROWS):
             out[k, w] = r[k]
