@@ -82,6 +82,9 @@ def test_the_bench_mark_run_is_the_same_whichever_loading(tmp_path):
             "rc = cli.main(['run', sys.argv[1], '-o', sys.argv[2], '--quiet', '--full-precision'])\n"
             f"print(rc, {FULL_SET_UP!r} in sys.modules)")
     outs = {}
+    # a first run fills the kernels' cache (on a fresh machine it compiles, which needs the full set-up)
+    subprocess.run([sys.executable, "-c", code, str(SCENARIO), str(tmp_path / "warm.mcap"), "quick"],
+                   capture_output=True, text=True, env=ENV, check=True)
     for mode in ("quick", "numba"):
         outs[mode] = tmp_path / f"{mode}.mcap"
         r = subprocess.run([sys.executable, "-c", code, str(SCENARIO), str(outs[mode]), mode],
