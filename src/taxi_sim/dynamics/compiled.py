@@ -87,6 +87,29 @@ def profile_tables(model, px, pz, lo, hi, span):
     return trough, tables
 
 
+def profile_preparations(model, px, pz, lo, hi, span):
+    """(crests, troughs, moment tables) of the packed profiles, prepared once per model and profiles.
+
+    A run packs its model several times (the compiled code's warm-up, the trim, the stepper); the
+    preparations depend only on the profiles' vertices, the window span and the tire model, so a
+    later pack of the same ones reuses the arrays (the kernels only read them).
+    """
+    memo = model.__dict__.setdefault("_profile_preparations", [])
+    for key, prepared in memo:
+        if key[0] == (span, model.tire_model) and np.array_equal(key[1], lo) and np.array_equal(key[2], hi) \
+                and np.array_equal(key[3], px) and np.array_equal(key[4], pz):
+            return prepared
+    crest = np.full(len(px), np.inf)  # no crest: every window whole (the spring model never reads it)
+    if not (model.tire_model == "spring" or kernels.PYTHON):  # a plain-Python pass would cost more than it saves
+        for a, b in sorted(set(zip(lo.tolist(), hi.tolist()))):  # each profile once
+            crests = kernels.plain(window_crests) if b - a <= kernels.PLAIN_SIZE else window_crests
+            crest[a:b] = crests(px[a:b], pz[a:b], span)
+    prepared = (crest, *profile_tables(model, px, pz, lo, hi, span))
+    del memo[:-1]  # the last two kinds of pack (a run's and its trim's) at most
+    memo.append((((span, model.tire_model), lo.copy(), hi.copy(), px.copy(), pz.copy()), prepared))
+    return prepared
+
+
 def pack(model, duration: float = 0.0) -> airframe.Packed:
     """The model's parameters as the named structures the compiled functions take (for a run of ``duration``)."""
     from ..tire.pneumatic import GAMMA, MAX_LOST_VOLUME_FRACTION
@@ -110,12 +133,7 @@ def pack(model, duration: float = 0.0) -> airframe.Packed:
         nd, nf, sl = tires.nodes_d, tires.nodes_f, tires.slopes
     px, pz, lo, hi = pack_profiles(model, duration)
     crest_span = 2.0 * float(np.max(coef[0]))
-    crest = np.full(len(px), np.inf)  # no crest: every window whole (the spring model never reads it)
-    if not (model.tire_model == "spring" or kernels.PYTHON):  # a plain-Python pass would cost more than it saves
-        for a, b in sorted(set(zip(lo.tolist(), hi.tolist()))):  # each profile once
-            crests = kernels.plain(window_crests) if b - a <= kernels.PLAIN_SIZE else window_crests
-            crest[a:b] = crests(px[a:b], pz[a:b], crest_span)
-    trough, tables = profile_tables(model, px, pz, lo, hi, crest_span)
+    crest, trough, tables = profile_preparations(model, px, pz, lo, hi, crest_span)
     tp = airframe.Tires(spring=model.tire_model == "spring", strut=model.wheel_strut.astype(np.int64),
                         offset_x=model.wheel_offset_x.astype(float).copy(), p_lo=lo, p_hi=hi,
                         hint=np.zeros(nw, dtype=np.int64), px=px, pz=pz, crest=crest,
