@@ -114,7 +114,7 @@ def slow_start_notice(stream, after: float = 1.5):
 
     def say():
         stream.write("  compiling the simulation code with numba: the first run after installing takes up to "
-                     "a minute, later runs start at once\n")
+                     "two minutes, later runs start at once\n")
         stream.flush()
 
     timer = threading.Timer(after, say)
