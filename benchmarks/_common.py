@@ -87,3 +87,48 @@ def tree_input(src, path) -> Path:
     its own input files (a previous release may not read this release's)."""
     return Path(src).resolve().parent / Path(path).resolve().relative_to(ROOT)
 
+
+
+#: The --installed option's help (run_wall, run_phases, sim_rtf, long_run).
+INSTALLED_HELP = ("also measure this tree as pip install makes it, its kernels compiled ahead of time "
+                  "(built once per version of the sources, 2-3 minutes)")
+
+
+def precompiled_site(src) -> str:
+    """The source tree ``src`` as ``pip install`` makes it: a copy with its kernels compiled ahead of time.
+
+    Built once per version of the package's sources (``python -m taxi_sim.precompile``, 2-3 minutes)
+    in ``~/.cache/taxi-sim/bench-sites/``, beside links to the tree's input folders (so that
+    :func:`tree_input` finds them); returns the folder to put on PYTHONPATH.
+    """
+    import hashlib
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    src = Path(src).resolve()
+    digest = hashlib.sha1()
+    for f in sorted((src / "taxi_sim").rglob("*.py")):
+        digest.update(str(f.relative_to(src)).encode())
+        digest.update(f.read_bytes())
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "taxi-sim" / "bench-sites"
+    site = base / digest.hexdigest()[:16]
+    if not (site / "src" / "taxi_sim" / "kernels" / "aot.json").exists():
+        tmp = base / f".{site.name}.{os.getpid()}"
+        shutil.rmtree(tmp, ignore_errors=True)
+        shutil.copytree(src / "taxi_sim", tmp / "src" / "taxi_sim",
+                        ignore=shutil.ignore_patterns("__pycache__", "_aot.*", "aot.json"))
+        for d in ("aircraft", "runways", "scenarios", "benchmarks"):
+            if (src.parent / d).exists():
+                (tmp / d).symlink_to(src.parent / d)
+        print(f"compiling the kernels of {src} ahead of time into {site} (2-3 minutes, once)", file=sys.stderr)
+        subprocess.run([sys.executable, "-m", "taxi_sim.precompile", "--out", str(tmp / "src" / "taxi_sim" / "kernels"),
+                        "--inputs", str(src.parent)], check=True,
+                       env={**os.environ, "PYTHONPATH": str(tmp / "src"), "NUMBA_CACHE_DIR": str(tmp / "numba")})
+        shutil.rmtree(tmp / "numba", ignore_errors=True)
+        if site.exists():
+            shutil.rmtree(tmp)
+        else:
+            os.rename(tmp, site)
+    return str(site / "src")

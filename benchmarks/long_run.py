@@ -27,7 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from _common import BENCH_SCENARIO, LONG_SCENARIO, load_note, med, taxi_sim
+from _common import (BENCH_SCENARIO, INSTALLED_HELP, LONG_SCENARIO, ROOT, load_note, med, precompiled_site,
+                     taxi_sim)
 
 SCENARIOS = {"rough": LONG_SCENARIO, "flat": LONG_SCENARIO.with_name("long-120s-1khz-flat.yaml"),
              "dense": LONG_SCENARIO.with_name("dense-120s-1khz.yaml")}
@@ -58,13 +59,18 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--inputs", default="rough,flat,dense", help="comma-separated: " + ", ".join(SCENARIOS))
+    p.add_argument("--installed", action="store_true", help=INSTALLED_HELP)
     p.add_argument("--reference", default="",
                    help="the previous release's src folder, run beside this tree ('' for none)")
     p.add_argument("--json")
     args = p.parse_args(argv)
     note0 = load_note()
     names = args.inputs.split(",")
-    trees = {"": None} if not args.reference else {"": None, " (previous release)": args.reference}
+    trees = {"": None}
+    if args.installed:
+        trees[" (installed)"] = precompiled_site(ROOT / "src")
+    if args.reference:
+        trees[" (previous release)"] = args.reference
     runs = {name + t: [] for name in names for t in trees}
     with tempfile.TemporaryDirectory() as tmp:
         for t, src in trees.items():  # each tree's compiled code in its cache

@@ -26,7 +26,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from _common import BENCH_SCENARIO, ROOT, load_note, med
+from _common import BENCH_SCENARIO, INSTALLED_HELP, ROOT, load_note, med, precompiled_site
 
 CHILD = r"""
 import json, sys, time
@@ -96,11 +96,14 @@ def phases(marks: dict) -> list:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--installed", action="store_true", help=INSTALLED_HELP)
     p.add_argument("--reference", default="", help="another src folder (a previous release), measured beside")
     p.add_argument("--json")
     args = p.parse_args(argv)
     note0 = load_note()
     trees = {"this tree": str(ROOT / "src")}
+    if args.installed:
+        trees["this tree, installed"] = precompiled_site(ROOT / "src")
     if args.reference:
         trees["reference"] = args.reference
     runs = {name: [] for name in trees}

@@ -22,18 +22,22 @@ import sys
 import tempfile
 from pathlib import Path
 
-from _common import BENCH_SCENARIO, ROOT, load_note, med, taxi_sim, tree_input, wall_runs
+from _common import (BENCH_SCENARIO, INSTALLED_HELP, ROOT, load_note, med, precompiled_site, taxi_sim,
+                     tree_input, wall_runs)
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--repeat", type=int, default=7)
+    p.add_argument("--installed", action="store_true", help=INSTALLED_HELP)
     p.add_argument("--reference", default="",
                    help="the previous release's src folder, measured beside this tree")
     p.add_argument("--json")
     args = p.parse_args(argv)
     note0 = load_note()
     trees = {"this tree": str(ROOT / "src")}
+    if args.installed:
+        trees["this tree, installed"] = precompiled_site(ROOT / "src")
     if args.reference:
         trees["previous release"] = args.reference
     with tempfile.TemporaryDirectory() as tmp:

@@ -22,7 +22,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from _common import BENCH_SCENARIO, ROOT, load_note, tree_input
+from _common import BENCH_SCENARIO, INSTALLED_HELP, ROOT, load_note, precompiled_site, tree_input
 
 CHILD = r"""
 import json, sys, time
@@ -62,10 +62,13 @@ def main(argv=None) -> int:
     p.add_argument("--scenario", default=str(BENCH_SCENARIO))
     p.add_argument("--rounds", type=int, default=5)
     p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--installed", action="store_true", help=INSTALLED_HELP)
     p.add_argument("--reference", default="")
     p.add_argument("--json")
     args = p.parse_args(argv)
     trees = {"this tree": str(ROOT / "src")}
+    if args.installed:
+        trees["this tree, installed"] = precompiled_site(ROOT / "src")
     if args.reference:
         trees["previous release"] = args.reference
     note0 = load_note()

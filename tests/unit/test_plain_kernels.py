@@ -6,7 +6,7 @@ import numpy as np
 
 from taxi_sim import kernels
 from taxi_sim.dynamics.compiled import evaluate, pack
-from taxi_sim.dynamics.model import _douglas_peucker
+from taxi_sim.kernels.tireprofile import douglas_peucker as _douglas_peucker
 from taxi_sim.dynamics.simulation import build_model
 from taxi_sim.inputs.scenario import load_scenario
 from taxi_sim.kernels import airframe as kf

@@ -25,7 +25,7 @@ from ..errors import InputError
 from ..numerics.roots import bracketed_root
 from ..kernels import PLAIN_SIZE, plain
 from ..kernels import strut as strut_law
-from ..kernels.tire import njit
+from ..kernels.tireprofile import douglas_peucker
 from ..tire import make_tire_set
 
 
@@ -338,48 +338,5 @@ def simplified(x, z, tolerance: float = SIMPLIFY_TOLERANCE):
         return x, z
     keep = np.zeros(len(x), dtype=np.bool_)
     # a short profile (a vertex list, features) in Python: loading the machine code would cost more
-    (plain(_douglas_peucker) if len(x) <= PLAIN_SIZE else _douglas_peucker)(x, z, tolerance, keep)
+    (plain(douglas_peucker) if len(x) <= PLAIN_SIZE else douglas_peucker)(x, z, tolerance, keep)
     return np.ascontiguousarray(x[keep]), np.ascontiguousarray(z[keep])
-
-
-@njit(cache=True)
-def _douglas_peucker(x, z, tol, keep):
-    n = x.shape[0]
-    keep[0] = True
-    keep[n - 1] = True
-    for i in range(n - 1):  # both vertices of a vertical face stay
-        if x[i + 1] == x[i]:
-            keep[i] = True
-            keep[i + 1] = True
-    stack = np.empty((n, 2), dtype=np.int64)
-    top = 0
-    start = 0
-    for i in range(1, n):  # stretches between kept vertices
-        if keep[i]:
-            if i - start > 1:
-                stack[top, 0] = start
-                stack[top, 1] = i
-                top += 1
-            start = i
-    while top > 0:
-        top -= 1
-        a = stack[top, 0]
-        b = stack[top, 1]
-        slope = (z[b] - z[a]) / (x[b] - x[a])
-        worst = -1.0
-        k = -1
-        for i in range(a + 1, b):
-            d = abs(z[i] - (z[a] + slope * (x[i] - x[a])))
-            if d > worst:
-                worst = d
-                k = i
-        if worst > tol:
-            keep[k] = True
-            if k - a > 1:
-                stack[top, 0] = a
-                stack[top, 1] = k
-                top += 1
-            if b - k > 1:
-                stack[top, 0] = k
-                stack[top, 1] = b
-                top += 1

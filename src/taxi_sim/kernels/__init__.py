@@ -11,6 +11,10 @@ function, not of the functions it calls in other modules: after an edit of
 ``strut.py`` the cached right-hand side of ``airframe.py`` would still hold
 the old strut law.  :func:`_cache_dir` therefore keys the whole folder's cache on a hash of
 every kernel source.
+
+An install compiles the kernels' entry points ahead of time (:mod:`.aot`): a process
+whose kernel sources and machine are the ones compiled for calls that machine code and never
+imports numba; numba compiles anything else (and everything in a source tree).
 """
 
 from __future__ import annotations
@@ -36,6 +40,15 @@ def use_python() -> bool:
     return PYTHON
 
 
+def sources_digest() -> str:
+    """A hash of every kernel source file (this folder's ``*.py``)."""
+    digest = hashlib.sha1()
+    for f in sorted(Path(__file__).parent.glob("*.py")):
+        digest.update(f.name.encode())
+        digest.update(f.read_bytes())
+    return digest.hexdigest()
+
+
 def _cache_dir() -> str:
     """numba's cache folder, named by a hash of these kernels' sources.
 
@@ -45,12 +58,8 @@ def _cache_dir() -> str:
     that other file changes.  A folder per version of the kernel sources
     makes any change compile afresh.  ``NUMBA_CACHE_DIR`` set by the user wins.
     """
-    digest = hashlib.sha1()
-    for f in sorted(Path(__file__).parent.glob("*.py")):
-        digest.update(f.name.encode())
-        digest.update(f.read_bytes())
     base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "taxi-sim" / "numba"
-    return str(base / digest.hexdigest()[:16])
+    return str(base / sources_digest()[:16])
 
 
 _configured = False
@@ -70,18 +79,49 @@ def plain(f):
     return getattr(f, "py_func", f)
 
 
+#: The ahead-of-time module and its exports (:func:`.aot.load`), False: none; None: not looked for yet.
+_precompiled = None
+
+
+def precompiled() -> bool:
+    """Whether this process calls kernels compiled ahead of time (at install) rather than numba's."""
+    global _precompiled
+    if _precompiled is None:
+        from . import aot
+
+        _precompiled = aot.load(sources_digest()) or False
+    return bool(_precompiled)
+
+
 def njit(*args, **kwargs):
-    """numba's ``njit`` (its cache in :func:`_cache_dir`), or, with :data:`PYTHON`, no decorator at all."""
-    global _configured
+    """The kernel decorator: the machine code compiled ahead of time where there is one for these sources
+    (:mod:`.aot`), else numba's ``njit`` (its cache in :func:`_cache_dir`); with
+    :data:`PYTHON`, no decorator at all."""
     if PYTHON:
         if args and callable(args[0]):
             return args[0]
         return lambda f: f
+    if precompiled():
+        from .aot import wrap
+
+        if args and callable(args[0]):
+            return wrap(args[0], kwargs, _precompiled)
+        return lambda f: wrap(f, kwargs, _precompiled)
+    return jit_decorator(*args, **kwargs)
+
+
+def jit_decorator(*args, **kwargs):
+    """numba's ``njit`` with its cache in :func:`_cache_dir` (loading cached code the quick way)."""
+    global _configured
     if not _configured:
         import numba
 
         if not os.environ.get("NUMBA_CACHE_DIR"):
             numba.config.CACHE_DIR = _cache_dir()
+        if _precompiled:  # numba compiles a kernel the module lacks: its calls of the others too
+            from .aot import register_with_numba
+
+            register_with_numba()
         _configured = True
     import numba
 

@@ -2,8 +2,9 @@
 
 :func:`window_crests` (the highest vertex a window can hold: the crest cut of
 :func:`taxi_sim.kernels.tire.pneumatic_one`), :func:`window_troughs` (the lowest: the certified
-interior zone) and :func:`profile_tables` (the troughs and the interior moment tables of
-:mod:`taxi_sim.kernels.tiremoments`).
+interior zone), :func:`profile_tables` (the troughs and the interior moment tables of
+:mod:`taxi_sim.kernels.tiremoments`) and :func:`douglas_peucker` (the vertices a profile keeps,
+``taxi_sim.dynamics.model.simplified``).
 """
 
 from __future__ import annotations
@@ -80,3 +81,47 @@ def fill_profile_tables(px, pz, span, trough, tables):
         if k - j < DENSE_WINDOW:
             trough[j] = -np.inf
     fill_moment_tables(px, pz, BLOCK * span, tables)
+
+
+@njit(cache=True)
+def douglas_peucker(x, z, tol, keep):
+    """Mark in ``keep`` the vertices a Douglas-Peucker simplification within ``tol`` keeps (vertical faces kept)."""
+    n = x.shape[0]
+    keep[0] = True
+    keep[n - 1] = True
+    for i in range(n - 1):  # both vertices of a vertical face stay
+        if x[i + 1] == x[i]:
+            keep[i] = True
+            keep[i + 1] = True
+    stack = np.empty((n, 2), dtype=np.int64)
+    top = 0
+    start = 0
+    for i in range(1, n):  # stretches between kept vertices
+        if keep[i]:
+            if i - start > 1:
+                stack[top, 0] = start
+                stack[top, 1] = i
+                top += 1
+            start = i
+    while top > 0:
+        top -= 1
+        a = stack[top, 0]
+        b = stack[top, 1]
+        slope = (z[b] - z[a]) / (x[b] - x[a])
+        worst = -1.0
+        k = -1
+        for i in range(a + 1, b):
+            d = abs(z[i] - (z[a] + slope * (x[i] - x[a])))
+            if d > worst:
+                worst = d
+                k = i
+        if worst > tol:
+            keep[k] = True
+            if k - a > 1:
+                stack[top, 0] = a
+                stack[top, 1] = k
+                top += 1
+            if b - k > 1:
+                stack[top, 0] = k
+                stack[top, 1] = b
+                top += 1
