@@ -1,6 +1,6 @@
 """The kernels compiled ahead of time (``python -m taxi_sim.precompile``, which ``pip install`` runs):
 a run through them imports no numba and gives numba's answers to the bit; other kernel sources,
-another machine or ``TAXI_SIM_JIT`` turn them off; a call they were not compiled for is numba's."""
+another machine or ``TAXI_SIM_KERNELS=numba`` turn them off; a call they were not compiled for is numba's."""
 
 import json
 import os
@@ -21,7 +21,7 @@ RAMP = ROOT / "scenarios" / "benchmark-60kt-ramp.yaml"
 
 
 def _env(site, **extra):
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "TAXI_SIM_JIT")}
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "TAXI_SIM_KERNELS")}
     return {**env, "PYTHONPATH": str(site), "MPLBACKEND": "Agg", **extra}
 
 
@@ -59,7 +59,8 @@ def _run(site, cache, out, *args, **extra):
 def test_a_run_on_the_precompiled_kernels_imports_no_numba_and_gives_numbas_answers(built, tmp_path, tire):
     site, cache = built
     assert _run(site, cache, tmp_path / "aot.mcap", "--tire-model", tire) == ["0", "True", "False"]
-    assert _run(site, cache, tmp_path / "jit.mcap", "--tire-model", tire, TAXI_SIM_JIT="1") == ["0", "False", "True"]
+    jit = _run(site, cache, tmp_path / "jit.mcap", "--tire-model", tire, TAXI_SIM_KERNELS="numba")
+    assert jit == ["0", "False", "True"]
     a, b = read_mcap(tmp_path / "aot.mcap"), read_mcap(tmp_path / "jit.mcap")
     assert a.topics.keys() == b.topics.keys() and len(a.times) == len(b.times) > 2000
     for topic, fields in a.topics.items():
@@ -79,10 +80,11 @@ def _probe(site, **extra):
     return r.stdout.strip()
 
 
-def test_other_sources_another_machine_or_taxi_sim_jit_turn_them_off(built, tmp_path):
+def test_other_sources_another_machine_or_the_numba_choice_turn_them_off(built, tmp_path):
     site, _ = built
     assert _probe(site) == "True"
-    assert _probe(site, TAXI_SIM_JIT="1") == "False"
+    assert _probe(site, TAXI_SIM_KERNELS="numba") == "False"
+    assert _probe(site, TAXI_SIM_KERNELS="precompiled") == "True"
     changed = tmp_path / "changed"
     shutil.copytree(site, changed, ignore=shutil.ignore_patterns("__pycache__"))
     strut = changed / "taxi_sim" / "kernels" / "strut.py"
@@ -97,8 +99,9 @@ def test_other_sources_another_machine_or_taxi_sim_jit_turn_them_off(built, tmp_
 
 
 CALL = ("import sys, json, numpy as np; from taxi_sim import kernels; from taxi_sim.kernels import tire; "
-        "d = np.linspace(0.0, 0.3, 7); nodes_d = np.array([0.0, 0.1, 0.2, 0.4]); "
-        "nodes_f = np.array([0.0, 1e4, 3e4, 9e4]); slopes = np.diff(nodes_f) / np.diff(nodes_d); out = np.empty(7); "
+        "d = np.linspace(0.0, 0.3, 7); nodes_d = np.tile([0.0, 0.1, 0.2, 0.4], (7, 1)); "
+        "nodes_f = np.tile([0.0, 1e4, 3e4, 9e4], (7, 1)); slopes = np.diff(nodes_f) / np.diff(nodes_d); "
+        "out = np.empty(7); "
         "r = {'precompiled': kernels.precompiled()}; tire.spring_curve(d, nodes_d, nodes_f, slopes, out); "
         "r['numba after the compiled type'] = 'numba' in sys.modules; "
         "strided = np.asfortranarray(np.vstack([d, d]))[0]; out2 = np.empty(7); "
@@ -118,7 +121,7 @@ def test_a_call_the_module_was_not_compiled_for_is_numbas(built):
     site, cache = built
     aot = _call(site, cache)
     assert aot["precompiled"] and not aot["numba after the compiled type"] and aot["numba after a strided array"]
-    jit = _call(site, cache, TAXI_SIM_JIT="1")
+    jit = _call(site, cache, TAXI_SIM_KERNELS="numba")
     assert not jit["precompiled"]
     assert aot["out"] == jit["out"] == jit["out2"] == aot["out2"] and aot["out"][-1] > aot["out"][1] > 0.0
 
@@ -136,7 +139,7 @@ def test_a_failed_build_says_so_and_leaves_numba(tmp_path):
 @pytest.mark.skipif((ROOT / "src") in PACKAGE.parents, reason="a source tree: pip install compiles the kernels")
 @pytest.mark.skipif(not (shutil.which("cc") or shutil.which("gcc")), reason="no C compiler to compile the kernels")
 def test_the_installed_package_runs_its_precompiled_kernels():
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "TAXI_SIM_JIT")}
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "TAXI_SIM_KERNELS")}
     r = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True, text=True, cwd=str(ROOT / "tests"))
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.strip() == "True"

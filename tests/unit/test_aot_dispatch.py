@@ -98,3 +98,15 @@ def test_numba_compiles_a_kernel_calling_a_precompiled_one():
     outer = numba.njit(scope["outer"])
     assert outer(2.0) == 7.0
     assert inner.jit().targetoptions.get("inline") == "always"
+
+
+def test_an_unknown_kernels_choice_is_said_and_ignored():
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "TAXI_SIM_KERNELS": "fastest"}
+    code = "from taxi_sim import kernels; print(kernels.precompiled() in (True, False))"
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == "True"
+    assert r.stderr.strip() == "taxi-sim: note: TAXI_SIM_KERNELS='fastest' ignored; accepted: precompiled or numba"

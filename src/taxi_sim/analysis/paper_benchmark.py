@@ -35,15 +35,17 @@ def default_scenario_dir() -> Path:
 def machine_info() -> dict:
     import numpy as np
 
+    from ..kernels import precompiled
     from ..kernels import tire as kernels
 
     info = {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
             "cpu_count": os.cpu_count(), "python": sys.version.split()[0], "numpy": np.__version__,
-            "compiled_tire_kernels": bool(kernels.ENABLED)}
-    try:
-        import numba
+            "compiled_tire_kernels": bool(kernels.ENABLED),
+            "kernels": "compiled at install" if precompiled() else "numba, compiled at first use"}
+    try:  # the installed version, without importing numba (the precompiled kernels do not)
+        from importlib.metadata import version
 
-        info["numba"] = numba.__version__
+        info["numba"] = version("numba")
     except ImportError:
         info["numba"] = None
     return info
@@ -141,7 +143,8 @@ def table(report: dict, units: str = "us") -> str:
         lines.append(f"  {prof:<24}{r:.3f}")
     m = report["machine"]
     lines.append(f"({report['repeat']} runs per case; {m['processor']}, {m['cpu_count']} CPUs, Python {m['python']}, "
-                 f"compiled tire kernels: {'yes' if m['compiled_tire_kernels'] else 'no'})")
+                 f"compiled tire kernels: {'yes' if m['compiled_tire_kernels'] else 'no'}"
+                 + (f", {m['kernels']}" if "kernels" in m else "") + ")")
     return "\n".join(lines)
 
 

@@ -113,8 +113,8 @@ def slow_start_notice(stream, after: float = 1.5):
     """Say what is happening if the run has not started after ``after`` seconds (compiling, once)."""
 
     def say():
-        stream.write("  compiling the simulation code with numba: the first run after installing takes up to "
-                     "two minutes, later runs start at once\n")
+        stream.write("  compiling the simulation code with numba (up to two minutes, once; an install with a C "
+                     "compiler does it ahead of time), later runs start at once\n")
         stream.flush()
 
     timer = threading.Timer(after, say)

@@ -18,6 +18,7 @@ import importlib
 import json
 import os
 import platform
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +27,9 @@ HERE = Path(__file__).resolve().parent
 #: What the build writes beside the extension module.
 META = HERE / "aot.json"
 MODULE = "_aot"
+#: The environment variable choosing the kernels: "numba" (numba's compilation) or "precompiled"/unset.
+CHOICE = "TAXI_SIM_KERNELS"
+CHOICES = ("", "precompiled", "numba")
 
 
 def machine_id() -> str:
@@ -135,14 +139,18 @@ _MODULE = None
 def load(sources: str):
     """The ahead-of-time module compiled from kernel sources of digest ``sources`` for this machine, or None.
 
-    None when there is none (a source tree, an editable install, ``TAXI_SIM_JIT`` set), or when
-    it was compiled from other sources, for another machine or another numpy: numba compiles then.
+    None when there is none (a source tree, an editable install, ``TAXI_SIM_KERNELS=numba``), or
+    when it was compiled from other sources, for another machine or another numpy: numba compiles then.
     """
     global _MODULE
     if _MODULE is not None:
         return _MODULE or None
     _MODULE = False
-    if os.environ.get("TAXI_SIM_JIT"):
+    choice = os.environ.get(CHOICE, "")
+    if choice not in CHOICES:
+        print(f"taxi-sim: note: {CHOICE}={choice!r} ignored; accepted: {' or '.join(c for c in CHOICES if c)}",
+              file=sys.stderr)
+    elif choice == "numba":
         return None
     try:
         meta = json.loads(META.read_text())

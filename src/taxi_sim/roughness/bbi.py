@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from ..kernels import njit
 
 #: Longest straightedge [m] (AC 150/5380-9).
 BBI_MAX_LENGTH = 120.0

@@ -42,7 +42,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from ..kernels import njit
 
 #: Golden-car parameters per unit sprung mass (TP 46; E1926 section 7.2): tire k1 [1/s^2],
 #: suspension k2 [1/s^2], damping c [1/s], unsprung-to-sprung mass ratio mu.

@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from ..kernels import njit
 
 #: ICAO Annex 14 straightedge length [m] and its limit for new pavement [m].
 STRAIGHTEDGE_LENGTH = 3.0
