@@ -139,7 +139,6 @@ def test_a_failed_build_says_so_and_leaves_numba(tmp_path):
 @pytest.mark.skipif((ROOT / "src") in PACKAGE.parents, reason="a source tree: pip install compiles the kernels")
 @pytest.mark.skipif(not (shutil.which("cc") or shutil.which("gcc")), reason="no C compiler to compile the kernels")
 def test_the_installed_package_runs_its_precompiled_kernels():
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "TAXI_SIM_KERNELS")}
-    r = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True, text=True, cwd=str(ROOT / "tests"))
+    r = subprocess.run([sys.executable, "-c", PROBE], env=_env(PACKAGE.parent), capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.strip() == "True"

@@ -162,7 +162,8 @@ def test_a_signal_during_the_first_compile_stops_the_run_within_a_second(tmp_pat
     """Issue 22: with an empty numba cache SIGTERM was ignored for the 20 s of compiling and the run completed.
     Now the process leaves at once (no file is open yet), its lock removed, nothing else left."""
     out = tmp_path / "cold.mcap"
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "empty-cache"))
+    # numba's compilation, also where an install compiled the kernels ahead of time
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "empty-cache"), TAXI_SIM_KERNELS="numba")
     proc = subprocess.Popen(taxi_sim_command() + ["run", str(scenario(tmp_path, duration="2 s")), "-o", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     t0 = time.monotonic()
