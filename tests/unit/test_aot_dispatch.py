@@ -57,9 +57,11 @@ def test_an_export_takes_exactly_the_types_numba_would_compile_it_for(compiled_f
     if s is None:  # not exported (32-bit types): every call goes to numba
         assert "32" in compiled_for or compiled_for == "f4[:]"
         return
+    prepared = aot._prepared(s)  # as the module's exports hold it: numpy dtypes
     for name, value in VALUES.items():
         expected = _same_code(t_export, numba.typeof(value))
         assert aot._fits(s, value) is expected, (compiled_for, name)
+        assert aot._fits(prepared, value) is expected, (compiled_for, name)
 
 
 def _twice(x, out):

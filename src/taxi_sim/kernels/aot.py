@@ -58,7 +58,9 @@ def _fits(spec, value) -> bool:
     kind = spec[0]
     if kind == "array":
         _, dtype, ndim, layout, mutable = spec
-        if not isinstance(value, np.ndarray) or value.ndim != ndim or value.dtype.str != dtype:
+        if not isinstance(value, np.ndarray) or value.ndim != ndim:
+            return False
+        if value.dtype is not dtype and value.dtype != dtype:  # dtype: a numpy dtype (prepared) or its string
             return False
         flags = value.flags
         if not flags.aligned or (mutable and not flags.writeable):
@@ -172,7 +174,16 @@ def wrap(f, options, loaded):
     """``f`` as a :class:`Precompiled` kernel of the loaded module ``loaded`` (from :func:`load`, or RECORDING)."""
     module, exports = loaded
     mine = exports.get(f"{f.__module__.rsplit('.', 1)[-1]}.{f.__name__}", [])
-    return Precompiled(f, options, [(getattr(module, name), specs) for name, specs in mine])
+    return Precompiled(f, options, [(getattr(module, name), [_prepared(s) for s in specs]) for name, specs in mine])
+
+
+def _prepared(spec):
+    """``spec`` with its dtypes as numpy dtypes (compared by identity first)."""
+    if spec[0] == "array":
+        return ["array", np.dtype(spec[1]), *spec[2:]]
+    if spec[0] == "tuple":
+        return ["tuple", spec[1], [_prepared(s) for s in spec[2]]]
+    return spec
 
 
 _registered = False
