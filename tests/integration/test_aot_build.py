@@ -15,6 +15,15 @@ import pytest
 import taxi_sim
 from taxi_sim.mcap_io.reader import read_mcap
 
+def _c_compiler() -> bool:
+    """Whether the C compiler Python's extension builds use (numba.pycc's too) is on this machine."""
+    import sysconfig
+
+    return shutil.which((sysconfig.get_config_var("CC") or "cc").split()[0]) is not None
+
+
+#: Without a C compiler nothing can be compiled ahead of time (pip install then leaves it to numba).
+needs_compiler = pytest.mark.skipif(not _c_compiler(), reason="no C compiler to compile the kernels ahead of time")
 ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = Path(taxi_sim.__file__).resolve().parent  # the tree under test (installed or a source tree)
 RAMP = ROOT / "scenarios" / "benchmark-60kt-ramp.yaml"
@@ -55,6 +64,7 @@ def _run(site, cache, out, *args, **extra):
     return r.stdout.split()
 
 
+@needs_compiler
 @pytest.mark.parametrize("tire", ["pneumatic", "spring"])
 def test_a_run_on_the_precompiled_kernels_imports_no_numba_and_gives_numbas_answers(built, tmp_path, tire):
     site, cache = built
@@ -80,6 +90,7 @@ def _probe(site, **extra):
     return r.stdout.strip()
 
 
+@needs_compiler
 def test_other_sources_another_machine_or_the_numba_choice_turn_them_off(built, tmp_path):
     site, _ = built
     assert _probe(site) == "True"
@@ -117,6 +128,7 @@ def _call(site, cache, **extra):
     return json.loads(r.stdout)
 
 
+@needs_compiler
 def test_a_call_the_module_was_not_compiled_for_is_numbas(built):
     site, cache = built
     aot = _call(site, cache)
@@ -137,7 +149,7 @@ def test_a_failed_build_says_so_and_leaves_numba(tmp_path):
 
 
 @pytest.mark.skipif((ROOT / "src") in PACKAGE.parents, reason="a source tree: pip install compiles the kernels")
-@pytest.mark.skipif(not (shutil.which("cc") or shutil.which("gcc")), reason="no C compiler to compile the kernels")
+@needs_compiler
 def test_the_installed_package_runs_its_precompiled_kernels():
     r = subprocess.run([sys.executable, "-c", PROBE], env=_env(PACKAGE.parent), capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
