@@ -20,6 +20,7 @@ import contextlib
 import io
 import json
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -90,6 +91,9 @@ def build(out_dir: Path, root: Path, log=sys.stderr) -> dict:
     kernels._precompiled = precompiled.RECORDING  # every kernel through numba; calls from Python noted
     from taxi_sim import cli
 
+    compiler = c_compiler()
+    if shutil.which(compiler) is None:
+        raise RuntimeError(f"no C compiler ({compiler!r} not found; CC names another)")
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="taxi-sim-precompile-") as tmp:
         for cmd in warm_up_commands(root, Path(tmp)):
@@ -142,6 +146,13 @@ def build(out_dir: Path, root: Path, log=sys.stderr) -> dict:
           f"(warm-up {warm_s:.0f} s, compilation {time.perf_counter() - t1:.0f} s)"
           + (f"; left to numba: {', '.join(skipped)}" if skipped else ""), file=log)
     return meta
+
+
+def c_compiler() -> str:
+    """The C compiler numba.pycc builds with: ``CC`` or the one Python was built with."""
+    import sysconfig
+
+    return (os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc").split()[0]
 
 
 def numba_version() -> str:

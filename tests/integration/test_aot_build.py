@@ -16,10 +16,10 @@ import taxi_sim
 from taxi_sim.mcap_io.reader import read_mcap
 
 def _c_compiler() -> bool:
-    """Whether the C compiler Python's extension builds use (numba.pycc's too) is on this machine."""
-    import sysconfig
+    """Whether the C compiler numba.pycc builds with is on this machine."""
+    from taxi_sim.precompile import c_compiler
 
-    return shutil.which((sysconfig.get_config_var("CC") or "cc").split()[0]) is not None
+    return shutil.which(c_compiler()) is not None
 
 
 #: Without a C compiler nothing can be compiled ahead of time (pip install then leaves it to numba).
@@ -146,6 +146,17 @@ def test_a_failed_build_says_so_and_leaves_numba(tmp_path):
     assert r.returncode == 1
     assert "the kernels were not compiled ahead of time" in r.stderr and "numba compiles them" in r.stderr
     assert not list((site / "taxi_sim" / "kernels").glob("_aot.*")) and _probe(site) == "False"
+
+
+def test_no_c_compiler_is_said_before_any_work(tmp_path):
+    site = tmp_path / "site"
+    _copy(PACKAGE, site / "taxi_sim")
+    r = subprocess.run([sys.executable, "-m", "taxi_sim.precompile", "--out", str(site / "taxi_sim" / "kernels"),
+                        "--inputs", str(ROOT)], env=_env(site, CC=str(tmp_path / "no-such-cc")),
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1
+    assert f"no C compiler ('{tmp_path / 'no-such-cc'}' not found; CC names another)" in r.stderr
+    assert "numba compiles them at the first run instead" in r.stderr and _probe(site) == "False"
 
 
 @pytest.mark.skipif((ROOT / "src") in PACKAGE.parents, reason="a source tree: pip install compiles the kernels")
