@@ -37,7 +37,8 @@ def cmd_check(args) -> int:
     if CONSOLE:  # a check evaluates the forces about a hundred times: numba's start-up would cost more
         from .. import kernels
 
-        kernels.use_python()
+        if not kernels.precompiled():  # the kernels compiled at install cost less still
+            kernels.use_python()
     bad = 0
     for f in args.files:
         try:
