@@ -8,8 +8,8 @@ output-sample states (t, y) are kept; then, alone in the process's thread, are t
   and modes), as the stepper calls it;
 - ``tires``: the tire loop alone, the kernel called for each wheel with the arguments ``forces`` gives
   it (compiled here, uncached, against this tree's ``kernels.tire.pneumatic_one``, with the profile's
-  troughs and moment tables where the tree's kernel takes them; one whose kernel takes other
-  arguments reports n/a);
+  troughs and moment tables where the tree's kernel takes them, and the whole concatenated arrays with
+  the wheel's vertex range where it takes those; one whose kernel takes other arguments reports n/a);
 
 the difference is the non-tire part.  Each tree runs in its own fresh process; the least of
 ``--repeat`` timings over all the states, per evaluation.  The answers are not checked here (the
@@ -100,7 +100,29 @@ def tires_tables(t, Y, P):  # a kernel taking the profile's troughs and moment t
     return s
 
 
-if "tables" in P.tires._fields:
+@numba.njit(cache=False)
+def tires_ranged(t, Y, P):  # a kernel taking the whole concatenated arrays and the wheel's vertex range
+    W, M = P.tires, P.motion
+    na = P.air.T.shape[1]
+    s = 0.0
+    for b in range(Y.shape[0]):
+        x_nose, speed = af.kinematics(M, t[b])
+        y = Y[b]
+        for w in range(W.strut.shape[0]):
+            i = W.strut[w]
+            r = pneumatic_one(W.px, W.pz, W.p_lo[w], W.p_hi[w], W.crest, W.crest_span, W.trough, W.tables, W.hint,
+                              w, x_nose + W.offset_x[w], y[na + i],
+                              W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w], W.coef[4, w], W.coef[5, w],
+                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
+            s += r[0]
+    return s
+
+
+import inspect
+_params = inspect.signature(getattr(pneumatic_one, "py_func", pneumatic_one)).parameters
+if "lo" in _params:
+    tires = tires_ranged
+elif "tables" in P.tires._fields:
     tires = tires_tables
 
 

@@ -88,14 +88,26 @@ def _loop(kmod, njit):
 
     Each release's signature is followed: the window hint (``hints``), the profile's crests (``crest``) and
     its troughs and interior moment tables (``tables``), prepared once before the loop as the run's
-    packing does, are passed when the kernel takes them.
+    packing does, and the profile's vertex range (``lo``, ``hi``: here the whole arrays) are passed when
+    the kernel takes them.
     """
     import inspect
 
     one = kmod.pneumatic_one
     params = inspect.signature(getattr(one, "py_func", one)).parameters
 
-    if "tables" in params:
+    if "tables" in params and "lo" in params:  # the whole arrays and the profile's vertex range
+        @njit
+        def tabled(px, pz, crest, span, trough, tables, xs, zs, c, max_lost, gamma):
+            hints = np.zeros(1, dtype=np.int64)
+            total = 0.0
+            n = px.shape[0]
+            for i in range(xs.shape[0]):
+                r = one(px, pz, 0, n, crest, span, trough, tables, hints, 0, xs[i], zs[i], c[0], c[1], c[2], c[3],
+                        c[4], c[5], c[6], c[7], max_lost, gamma)
+                total += r[0]
+            return total
+    elif "tables" in params:
         @njit
         def tabled(px, pz, crest, span, trough, tables, xs, zs, c, max_lost, gamma):
             hints = np.zeros(1, dtype=np.int64)
@@ -105,7 +117,7 @@ def _loop(kmod, njit):
                         c[5], c[6], c[7], max_lost, gamma)
                 total += r[0]
             return total
-
+    if "tables" in params:
         ready = {}  # crests, troughs and moment tables, prepared once per profile (as pack does), not timed
 
         def call_tabled(px, pz, xs, zs, c, ml, g):

@@ -54,7 +54,7 @@ class Batch:
     def rows(self, k, x_s, z_s, which):
         trough, tab = {"explicit": (NONE, NO_TABLES), "moments": (self.trough, self.tab),
                        "corrupt": (self.trough, self.bad)}[which]
-        r = pneumatic_one(self.px, self.pz, self.crest, self.span, trough, tab, np.zeros(1, dtype=np.int64), 0,
+        r = pneumatic_one(self.px, self.pz, 0, len(self.px), self.crest, self.span, trough, tab, np.zeros(1, dtype=np.int64), 0,
                           x_s, z_s, *k, 0.9, 1.4)
         return np.array([r[i] for i in range(N_ROWS)])
 

@@ -82,7 +82,7 @@ class Tires(NamedTuple):
     offset_x: np.ndarray          # (n_wheels,) wheel x behind the nose gear [m] (negative aft)
     p_lo: np.ndarray              # (n_wheels,) int64 first vertex of the wheel's profile in px, pz
     p_hi: np.ndarray              # (n_wheels,) int64 one past its last vertex
-    hint: np.ndarray              # (n_wheels,) int64 each wheel's last window start (kernels.tire.window_start)
+    hint: np.ndarray              # (n_wheels,) int64 each wheel's last window start, an index of px (tire.window_start)
     px: np.ndarray                # every profile's vertices, concatenated, level beyond each end
     pz: np.ndarray
     crest: np.ndarray             # kernels.tireprofile.window_crests of each profile (concatenated like px)
@@ -217,13 +217,12 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
         i = W.strut[w]
         xw = x_nose + W.offset_x[w]
         zw = y[na + i]
-        px = W.px[W.p_lo[w]:W.p_hi[w]]
-        pz = W.pz[W.p_lo[w]:W.p_hi[w]]
+        lo = W.p_lo[w]  # the wheel's profile in the concatenated arrays (no view made per wheel)
+        hi = W.p_hi[w]
         if W.spring:
-            r = spring_one(px, pz, xw, zw, W.coef[0, w], W.nodes_d[w], W.nodes_f[w], W.slopes[w])
+            r = spring_one(W.px, W.pz, lo, hi, xw, zw, W.coef[0, w], W.nodes_d, W.nodes_f, W.slopes, w)
         else:
-            r = pneumatic_one(px, pz, W.crest[W.p_lo[w]:W.p_hi[w]], W.crest_span, W.trough[W.p_lo[w]:W.p_hi[w]],
-                              W.tables[W.p_lo[w]:W.p_hi[w]], W.hint, w, xw, zw,
+            r = pneumatic_one(W.px, W.pz, lo, hi, W.crest, W.crest_span, W.trough, W.tables, W.hint, w, xw, zw,
                               W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w], W.coef[4, w], W.coef[5, w],
                               W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
         calls[0] += 1

@@ -73,16 +73,35 @@ def level_ends(x, z, reach=(0.0, 0.0)):
 
 
 @njit(cache=True, inline="always")
-def window_start(px, x_left, hint):
-    """The first element of a window: the largest j <= len(px) - 2 with px[j] <= x_left (0 if none).
+def bisect_right(px, lo, hi, x):
+    """The first index k in [lo, hi] with px[k] > x for every earlier k >= lo (hi if none).
 
-    The same index as ``searchsorted(px, x_left, side="right") - 1`` clipped to
+    ``lo + searchsorted(px[lo:hi], x, side="right")`` without making the view.
+    """
+    a = lo
+    b = hi
+    while a < b:
+        mid = (a + b) >> 1
+        if px[mid] <= x:
+            a = mid + 1
+        else:
+            b = mid
+    return a
+
+
+@njit(cache=True, inline="always")
+def window_start(px, lo, hi, x_left, hint):
+    """The first element of a window: the largest j <= hi - 2 with px[j] <= x_left (lo if none).
+
+    The profile is px[lo:hi] (a part of the concatenated profiles of a run,
+    or lo = 0, hi = len(px)), and indices are px's.  The same index as
+    ``lo + searchsorted(px[lo:hi], x_left, side="right") - 1`` clipped to
     the elements, found by walking from ``hint`` (the wheel's last window: in a
     run it moves by an element or none per call) and by bisection when the
     walk would be long, so the cost never grows with the profile's length.
     """
-    last = px.shape[0] - 2
-    j = min(max(hint, 0), last)
+    last = hi - 2
+    j = min(max(hint, lo), last)
     if px[j] <= x_left:
         for _ in range(WALK):
             if j >= last or px[j + 1] > x_left:
@@ -93,12 +112,12 @@ def window_start(px, x_left, hint):
     else:
         for _ in range(WALK):
             j -= 1
-            if j <= 0:
-                return 0
+            if j <= lo:
+                return lo
             if px[j] <= x_left:
                 return j
-    j = np.searchsorted(px, x_left, side="right") - 1
-    return min(max(j, 0), last)
+    j = bisect_right(px, lo, hi, x_left) - 1
+    return min(max(j, lo), last)
 
 
 _THIRD = 1.0 / 3.0  # multiplications: a division by a constant stays a division
@@ -128,13 +147,13 @@ REACH_SLACK = 1e-9
 
 
 @njit(cache=True)
-def _nearest(px, pz, j, x_right, x_s, z_s, inv):
+def _nearest(px, pz, last, j, x_right, x_s, z_s, inv):
     """The least R^2 from the axle to the elements from j to the last starting at or before x_right.
 
-    The same arithmetic as :func:`_sections` (so the same number), without the sections: the
-    nearest distance of a wheel out of contact (its deflection is then minus the clearance).
+    ``last`` is the profile's last element.  The same arithmetic as :func:`_sections` (so the
+    same number), without the sections: the nearest distance of a wheel out of contact (its
+    deflection is then minus the clearance).
     """
-    last = px.shape[0] - 2
     dmin2 = math.inf
     ub_ = (px[j] - x_s) * inv
     vb_ = (pz[j] - z_s) * inv
@@ -177,15 +196,14 @@ def _nearest(px, pz, j, x_right, x_s, z_s, inv):
 
 
 @njit(cache=True, inline="always")
-def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
+def _sections(px, pz, last, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
     """Eqs. 5, 6, 11, 17 and 26-29 summed over the elements from j to the last starting at or before x_right.
 
-    The elements skip_lo..skip_hi-1 (interior elements summed by moments, see
+    ``last`` is the profile's last element.  The elements skip_lo..skip_hi-1 (interior elements summed by moments, see
     :mod:`~taxi_sim.kernels.tiremoments`; none if skip_lo < 0) are passed over.
     Returns (A_v, A_u, lost-volume integral, F_bv, F_bu) non-dimensional, the least R^2 from the axle,
     and whether a section lies above the axle.
     """
-    last = px.shape[0] - 2
     av = 0.0
     au = 0.0
     lost_int = 0.0
@@ -289,10 +307,14 @@ def _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_hi):
 
 
 @njit(cache=True, inline="always")
-def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale,
+def pneumatic_one(px, pz, lo, hi, crest, crest_span, trough, tables, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale,
                   force_scale, p_abs0, p_amb, p_carcass, max_lost, gamma):
-    """One wheel of the pneumatic model; returns the N_ROWS values.
+    """One wheel of the pneumatic model on the profile px[lo:hi], pz[lo:hi]; returns the N_ROWS values.
 
+    ``px``, ``pz``, ``crest``, ``trough`` and ``tables`` may hold several profiles
+    concatenated (a run's wheels): the wheel's is the vertex range [lo, hi) (lo = 0,
+    hi = len(px) for a profile alone), and every index (``hints``, window starts) is one
+    of the whole arrays, so no view of them is made per call.
     Each profile element inside the window [x_s - R0, x_s + R0] clipped to the
     tire circle R = R0 is a section (Fig. 2), and clipped to R = R_b a
     bottomed section (Fig. 11).  Per section the integrands of Eq. 11
@@ -323,10 +345,10 @@ def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s,
     elements that can hold the nearest point are visited (deflection).  Not
     when a vertex may lie within R_b (bottoming): then every element explicitly.
     """
-    last = px.shape[0] - 2
+    last = hi - 2
     inv = 1.0 / r0
     rb2 = rbw * rbw
-    j0 = window_start(px, x_s - r0, hints[w])
+    j0 = window_start(px, lo, hi, x_s - r0, hints[w])
     hints[w] = j0
     j = j0
     x_right = x_s + r0
@@ -346,16 +368,17 @@ def pneumatic_one(px, pz, crest, crest_span, trough, tables, hints, w, x_s, z_s,
                     j += 1
                 if (tables.shape[0] == px.shape[0] and trough.shape[0] == px.shape[0] and -v_max > rbw + REACH_SLACK
                         and trough[j0] > -math.inf):  # no vertex within R_b: no bottoming
-                    ka, kb = interior_run(px, trough[j0], j, x_s, z_s, r0)
-    av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, j, x_right, x_s, z_s, inv, rbw, rb2, ka, kb)
+                    ka, kb = interior_run(px, lo, hi, trough[j0], j, x_s, z_s, r0)
+    av, au, lost_int, fbv_n, fbu_n, dmin2, above = _sections(px, pz, last, j, x_right, x_s, z_s, inv, rbw, rb2,
+                                                             ka, kb)
     if ka >= 0:  # the interior run (Eqs. 5, 6, 11, 17 by moments), and its elements that can be nearest
-        iav, iau, ilost = interior_sums(px, pz, tables, ka, kb, x_s, z_s, inv)
+        iav, iau, ilost = interior_sums(px, pz, tables, lo, ka, kb, x_s, z_s, inv)
         av += iav
         au += iau
         lost_int += ilost
         dmin2 = interior_nearest(px, pz, ka, kb, x_s, z_s, inv, v_max, dmin2)
     if cut and not dmin2 < 1.0:  # no contact (no sections): the nearest distance over the whole window
-        dmin2 = _nearest(px, pz, j0, x_s + r0, x_s, z_s, inv)
+        dmin2 = _nearest(px, pz, last, j0, x_s + r0, x_s, z_s, inv)
     area_v = max(area_scale * av, 0.0)  # never negative; rounding at grazing contact
     area_u = area_scale * au
     lost = 0.0 - volume_scale * lost_int
@@ -391,41 +414,44 @@ def pneumatic_kernel(px, pz, xs, zs, R0, rb, area_scale, volume_scale, force_sca
     if prepare and px.shape[0] <= MAX_VERTICES:
         trough, tables = profile_tables(px, pz, span)
     for w in range(xs.shape[0]):
-        r = pneumatic_one(px, pz, crest, span, trough, tables, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
+        r = pneumatic_one(px, pz, 0, px.shape[0], crest, span, trough, tables, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
                           volume_scale[w], force_scale[w], p_abs0[w], p_amb[w], p_carcass[w], max_lost, gamma)
         for k in range(N_ROWS):
             out[k, w] = r[k]
 
 
 @njit(cache=True, inline="always")
-def spring_load(d, nodes_d, nodes_f, slopes):
-    """The spring model's load-deflection table: vertical load [N] at deflection d (0 without contact)."""
+def spring_load(d, nodes_d, nodes_f, slopes, w):
+    """Wheel w's load-deflection table (row w of the (n, k) tables): vertical load [N] at deflection d (0 without contact)."""
     seg = 0
-    for m in range(1, nodes_d.shape[0] - 1):
-        if d >= nodes_d[m]:
+    for m in range(1, nodes_d.shape[1] - 1):
+        if d >= nodes_d[w, m]:
             seg = m
-    return nodes_f[seg] + slopes[seg] * (d - nodes_d[seg]) if d > 0.0 else 0.0
+    return nodes_f[w, seg] + slopes[w, seg] * (d - nodes_d[w, seg]) if d > 0.0 else 0.0
 
 
 @njit(cache=True)
 def spring_curve(d, nodes_d, nodes_f, slopes, out):
     """spring_load of wheel w at deflection d[w] into out[w] (tables of shape (n, k))."""
     for w in range(d.shape[0]):
-        out[w] = spring_load(d[w], nodes_d[w], nodes_f[w], slopes[w])
+        out[w] = spring_load(d[w], nodes_d, nodes_f, slopes, w)
 
 
 @njit(cache=True, inline="always")
-def spring_one(px, pz, x_s, z_s, r0, nodes_d, nodes_f, slopes):
-    """One wheel of the point-contact spring model; returns the N_ROWS values."""
-    last = px.shape[0] - 2
-    i = np.searchsorted(px, x_s, side="right") - 1
-    i = min(max(i, 0), last)
+def spring_one(px, pz, lo, hi, x_s, z_s, r0, nodes_d, nodes_f, slopes, w):
+    """Wheel w of the point-contact spring model on the profile px[lo:hi], pz[lo:hi]; returns the N_ROWS values.
+
+    Indices are the whole arrays' (as :func:`pneumatic_one`); the tables are (n, k), row w the wheel's.
+    """
+    last = hi - 2
+    i = bisect_right(px, lo, hi, x_s) - 1
+    i = min(max(i, lo), last)
     x0 = px[i]
     z0 = pz[i]
     slope = (pz[i + 1] - z0) / (px[i + 1] - x0)
     ground = z0 + slope * (x_s - x0)
     d = r0 - (z_s - ground)
-    load = spring_load(d, nodes_d, nodes_f, slopes)
+    load = spring_load(d, nodes_d, nodes_f, slopes, w)
     return (load, load * slope, math.nan, math.nan, math.nan, math.nan, 0.0, 0.0, d,
             1.0 if d > 0.0 else 0.0, 1.0 if ground > z_s else 0.0)
 
@@ -434,6 +460,6 @@ def spring_one(px, pz, x_s, z_s, r0, nodes_d, nodes_f, slopes):
 def spring_kernel(px, pz, xs, zs, R0, nodes_d, nodes_f, slopes, out):
     """The point-contact spring model for n wheels into ``out`` (N_ROWS, n)."""
     for w in range(xs.shape[0]):
-        r = spring_one(px, pz, xs[w], zs[w], R0[w], nodes_d[w], nodes_f[w], slopes[w])
+        r = spring_one(px, pz, 0, px.shape[0], xs[w], zs[w], R0[w], nodes_d, nodes_f, slopes, w)
         for k in range(N_ROWS):
             out[k, w] = r[k]

@@ -139,8 +139,12 @@ def fill_moment_tables(px, pz, block_length, tab):
 
 
 @njit(cache=True)
-def interior_sums(px, pz, tab, ka, kb, x_s, z_s, inv):
+def interior_sums(px, pz, tab, lo, ka, kb, x_s, z_s, inv):
     """(A_v, A_u, lost-volume integral) non-dimensional over the interior elements ka..kb-1 (Eqs. 5, 6, 11, 17).
+
+    The profile starts at vertex ``lo`` of the arrays (concatenated profiles, each with its own
+    tables: a block's first vertex in ``tab`` counts from its profile's start); ka, kb are the
+    arrays' indices.
 
     The same quantities as :func:`taxi_sim.kernels.tire._sections` sums element by element
     (``du W``, ``dv W``, ``du Vi``), from the prefix moments ``tab`` (:func:`moment_tables`):
@@ -154,32 +158,30 @@ def interior_sums(px, pz, tab, ka, kb, x_s, z_s, inv):
     iz4 = 0.0  # INT Z (X^2 + Z^2)^2 dx
     e_hi = kb - 1
     while e_hi >= ka:
-        s = int(tab[e_hi, 0])
+        s = lo + int(tab[e_hi, 0])
         e_lo = max(s, ka)
-        lo = e_lo - 1 if e_lo > s else e_lo
+        e_g = e_lo - 1 if e_lo > s else e_lo
         f = 1.0 if e_lo > s else 0.0  # the prefix before the run (none at the block's origin)
-        h = tab[e_hi]
-        g = tab[lo]
-        m00 = h[1] - f * g[1]
-        m10 = h[2] - f * g[2]
-        m20 = h[3] - f * g[3]
-        m30 = h[4] - f * g[4]
-        m40 = h[5] - f * g[5]
-        m01 = h[6] - f * g[6]
-        m11 = h[7] - f * g[7]
-        m21 = h[8] - f * g[8]
-        m31 = h[9] - f * g[9]
-        m41 = h[10] - f * g[10]
-        m02 = h[11] - f * g[11]
-        m12 = h[12] - f * g[12]
-        m22 = h[13] - f * g[13]
-        m03 = h[14] - f * g[14]
-        m13 = h[15] - f * g[15]
-        m23 = h[16] - f * g[16]
-        m04 = h[17] - f * g[17]
-        m05 = h[18] - f * g[18]
+        m00 = tab[e_hi, 1] - f * tab[e_g, 1]
+        m10 = tab[e_hi, 2] - f * tab[e_g, 2]
+        m20 = tab[e_hi, 3] - f * tab[e_g, 3]
+        m30 = tab[e_hi, 4] - f * tab[e_g, 4]
+        m40 = tab[e_hi, 5] - f * tab[e_g, 5]
+        m01 = tab[e_hi, 6] - f * tab[e_g, 6]
+        m11 = tab[e_hi, 7] - f * tab[e_g, 7]
+        m21 = tab[e_hi, 8] - f * tab[e_g, 8]
+        m31 = tab[e_hi, 9] - f * tab[e_g, 9]
+        m41 = tab[e_hi, 10] - f * tab[e_g, 10]
+        m02 = tab[e_hi, 11] - f * tab[e_g, 11]
+        m12 = tab[e_hi, 12] - f * tab[e_g, 12]
+        m22 = tab[e_hi, 13] - f * tab[e_g, 13]
+        m03 = tab[e_hi, 14] - f * tab[e_g, 14]
+        m13 = tab[e_hi, 15] - f * tab[e_g, 15]
+        m23 = tab[e_hi, 16] - f * tab[e_g, 16]
+        m04 = tab[e_hi, 17] - f * tab[e_g, 17]
+        m05 = tab[e_hi, 18] - f * tab[e_g, 18]
         # X = xi + a, Z = zeta + c (a, c: the block's origin relative to the axle)
-        a = h[X_ORIGIN] - x_s
+        a = tab[e_hi, X_ORIGIN] - x_s
         c = pz[s] - z_s
         c2 = c * c
         c3 = c2 * c
@@ -288,9 +290,8 @@ def interior_nearest(px, pz, ka, kb, x_s, z_s, inv, v_top, dmin2):
 
 
 @njit(cache=True, inline="always")
-def last_before(px, k, x, guess):
-    """The last vertex at or after k with px < x (px[k] < x assumed), galloping from ``guess``."""
-    n = px.shape[0]
+def last_before(px, n, k, x, guess):
+    """The last vertex at or after k, before n, with px < x (px[k] < x assumed), galloping from ``guess``."""
     g = min(max(guess, k), n - 1)
     if px[g] < x:  # forward: lo has px < x
         lo = g
@@ -316,8 +317,10 @@ def last_before(px, k, x, guess):
 
 
 @njit(cache=True)
-def interior_run(px, trough, j, x_s, z_s, r0):
+def interior_run(px, lo, hi, trough, j, x_s, z_s, r0):
     """The certified interior run (ka, kb) of vertices, or (-1, -1): fewer than MIN_RUN elements.
+
+    The profile is px[lo:hi]; j, ka and kb are indices of px.
 
     ``trough`` is the window's lowest vertex (v_min = (trough - z_s) / R0 below the axle) and j the
     first element the crest cut keeps.  Every vertex with |u| < sqrt(1 - v_min^2) lies inside the
@@ -329,7 +332,7 @@ def interior_run(px, trough, j, x_s, z_s, r0):
     if h2 <= 0.0:
         return -1, -1
     h = math.sqrt(h2) * r0
-    last = px.shape[0] - 1
+    last = hi - 1
     k = j + 1
     while k < last and px[k] <= x_s - h:
         k += 1
@@ -337,7 +340,7 @@ def interior_run(px, trough, j, x_s, z_s, r0):
         return -1, -1
     # the last vertex within the zone, galloping from a guess: the left part's mean spacing
     per_metre = (k - j) / (px[k] - px[j]) if px[k] > px[j] else 0.0
-    kb = last_before(px, k, x_s + h, k + int(min(2.0 * h * per_metre, float(last))))
+    kb = last_before(px, hi, k, x_s + h, k + int(min(2.0 * h * per_metre, float(last - lo))))
     if kb - k < MIN_RUN:
         return -1, -1
     return k, kb
