@@ -5,7 +5,8 @@ The scenario is integrated from its trim by the compiled stepper (``--duration``
 output-sample states (t, y) are kept; then, alone in the process's thread, are timed on those states:
 
 - ``forces``: ``kernels.airframe.forces`` at each state (tires, struts, the stick-slip solve, airframe
-  and modes), as the stepper calls it;
+  and modes), as the stepper calls it at a step's end (and, for a tree whose ``forces`` takes the
+  stage flag, also as a Runge-Kutta stage calls it: without the wheels' deflections);
 - ``tires``: the tire loop alone, the kernel called for each wheel with the arguments ``forces`` gives
   it (compiled here, uncached, against this tree's ``kernels.tire.pneumatic_one``, with the profile's
   troughs and moment tables where the tree's kernel takes them, and the whole concatenated arrays with
@@ -64,6 +65,26 @@ def full(t, Y, P, acc, wo, so):
 
 
 @numba.njit(cache=False)
+def full_flagged(t, Y, P, acc, wo, so):  # a tree whose forces takes the full/stage flag: a full evaluation
+    calls = np.zeros(1, dtype=np.int64)
+    for b in range(Y.shape[0]):
+        af.forces(t[b], Y[b], P, acc, wo, so, calls, True)
+
+
+@numba.njit(cache=False)
+def stage(t, Y, P, acc, wo, so):  # a Runge-Kutta stage's evaluation (no deflections)
+    calls = np.zeros(1, dtype=np.int64)
+    for b in range(Y.shape[0]):
+        af.forces(t[b], Y[b], P, acc, wo, so, calls, False)
+
+
+import inspect as _inspect
+flagged = "nearest" in _inspect.signature(af.forces.py_func).parameters
+if flagged:
+    full = full_flagged
+
+
+@numba.njit(cache=False)
 def tires(t, Y, P):
     W, M = P.tires, P.motion
     na = P.air.T.shape[1]
@@ -113,7 +134,7 @@ def tires_ranged(t, Y, P):  # a kernel taking the whole concatenated arrays and 
             r = pneumatic_one(W.px, W.pz, W.p_lo[w], W.p_hi[w], W.crest, W.crest_span, W.trough, W.tables, W.hint,
                               w, x_nose + W.offset_x[w], y[na + i],
                               W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w], W.coef[4, w], W.coef[5, w],
-                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
+                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma, True)
             s += r[0]
     return s
 
@@ -138,6 +159,8 @@ acc = np.zeros(model.n)
 wo = np.zeros((compiled.N_WHEEL_ROWS, model.n_wheels)); so = np.zeros((compiled.N_STRUT_ROWS, model.n_struts))
 out = {"states": len(t), "wheels": model.n_wheels, "struts": model.n_struts,
        "forces_us": least(lambda: full(t, Y, P, acc, wo, so))}
+if flagged:
+    out["stage_us"] = least(lambda: stage(t, Y, P, acc, wo, so))
 try:
     out["tires_us"] = least(lambda: tires(t, Y, P))
 except Exception as exc:  # noqa: BLE001 - a tree whose tire kernel takes other arguments
@@ -174,6 +197,8 @@ def main(argv=None) -> int:
             else f"tire calls n/a ({r.get('tires_error')})"
         tire_txt = f"{tires:.2f} us its {r['wheels']} tire calls, " if tires is not None else ""
         print(f"  {name:17s} forces {r['forces_us']:.2f} us an evaluation ({r['states']} states): {tire_txt}{rest}")
+        if "stage_us" in r:
+            print(f"  {'':17s} a stage evaluation (no deflections): {r['stage_us']:.2f} us")
     return 0
 
 

@@ -104,7 +104,7 @@ def _loop(kmod, njit):
             n = px.shape[0]
             for i in range(xs.shape[0]):
                 r = one(px, pz, 0, n, crest, span, trough, tables, hints, 0, xs[i], zs[i], c[0], c[1], c[2], c[3],
-                        c[4], c[5], c[6], c[7], max_lost, gamma)
+                        c[4], c[5], c[6], c[7], max_lost, gamma, True)
                 total += r[0]
             return total
     elif "tables" in params:

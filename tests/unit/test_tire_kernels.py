@@ -117,8 +117,8 @@ def test_a_window_cut_by_its_crest_gives_every_output_of_the_whole_window():
             if rng.uniform() < 0.1:  # the surface above the axle (the cut is off: v_max >= 0)
                 near = np.abs(px - x_s) < 0.5 * c.R0[0]
                 z_s = pz[near].max() - 0.02 if near.any() else z_s
-            whole = pneumatic_one(px, pz, 0, len(px), none, span, none, no_tables, hints, 0, x_s, z_s, *k, 0.9, 1.4)
-            cut = pneumatic_one(px, pz, 0, len(px), crest, span, none, no_tables, hints, 1, x_s, z_s, *k, 0.9, 1.4)
+            whole = pneumatic_one(px, pz, 0, len(px), none, span, none, no_tables, hints, 0, x_s, z_s, *k, 0.9, 1.4, True)
+            cut = pneumatic_one(px, pz, 0, len(px), crest, span, none, no_tables, hints, 1, x_s, z_s, *k, 0.9, 1.4, True)
             assert [cut[i] for i in range(N_ROWS)] == [whole[i] for i in range(N_ROWS)], x_s
             j = int(np.searchsorted(px, x_s - c.R0[0], side="right")) - 1
             seen["cut"] += crest[j] < z_s - 0.05 * c.R0[0]

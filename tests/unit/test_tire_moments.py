@@ -55,7 +55,7 @@ class Batch:
         trough, tab = {"explicit": (NONE, NO_TABLES), "moments": (self.trough, self.tab),
                        "corrupt": (self.trough, self.bad)}[which]
         r = pneumatic_one(self.px, self.pz, 0, len(self.px), self.crest, self.span, trough, tab, np.zeros(1, dtype=np.int64), 0,
-                          x_s, z_s, *k, 0.9, 1.4)
+                          x_s, z_s, *k, 0.9, 1.4, True)
         return np.array([r[i] for i in range(N_ROWS)])
 
 

@@ -191,10 +191,14 @@ def aero_loads(A, speed):
 
 
 @njit(cache=True)
-def forces(t, y, P, acc, wheel_out, strut_out, calls):
+def forces(t, y, P, acc, wheel_out, strut_out, calls, nearest):
     """Accelerations ``acc`` (n,) at (t, y); wheel_out (N_WHEEL_ROWS, nw) and strut_out (N_STRUT_ROWS, ns).
 
-    ``calls[0]`` is incremented once per tire-model call (one per wheel).
+    ``calls[0]`` is incremented once per tire-model call (one per wheel).  ``nearest`` False (the
+    stepper's stage evaluations, whose wheel rows nothing reads) lets the pneumatic tire skip the
+    scans that serve only its deflection: the DEFLECTION row is then NaN, every other output and
+    the accelerations the same to the bit.  A roll with longitudinal loads reads the deflection
+    (the contact height, L5): then every evaluation is full.
     """
     A, G, W, L = P.air, P.gear, P.tires, P.roll
     ns = A.T.shape[0]
@@ -206,6 +210,7 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
     k_seg = segment(M, t)
     accel = M.a[k_seg]
     x_nose, speed = kinematics(M, t)
+    full = nearest or L.kind != LONG_NONE
     for i in range(ns):
         strut_out[R_TIRE_VERTICAL, i] = 0.0
         strut_out[R_TIRE_DRAG, i] = 0.0
@@ -224,7 +229,7 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
         else:
             r = pneumatic_one(W.px, W.pz, lo, hi, W.crest, W.crest_span, W.trough, W.tables, W.hint, w, xw, zw,
                               W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w], W.coef[4, w], W.coef[5, w],
-                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
+                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma, full)
         calls[0] += 1
         for k in range(N_ROWS):
             wheel_out[k, w] = r[k]
@@ -431,10 +436,20 @@ def stick(A, G, y, acc, strut_out):
 
 @njit(cache=True)
 def rhs(t, y, P, dydt, wheel_out, strut_out, calls):
-    """dy/dt into ``dydt``."""
+    """dy/dt into ``dydt`` (every output of ``wheel_out`` and ``strut_out`` too)."""
     n = y.shape[0] // 2
     acc = dydt[n:]
-    forces(t, y, P, acc, wheel_out, strut_out, calls)
+    forces(t, y, P, acc, wheel_out, strut_out, calls, True)
+    for k in range(n):
+        dydt[k] = y[n + k]
+
+
+@njit(cache=True)
+def rhs_stage(t, y, P, dydt, wheel_out, strut_out, calls):
+    """dy/dt into ``dydt`` for a Runge-Kutta stage: :func:`forces` without the wheels' deflections (NaN rows)."""
+    n = y.shape[0] // 2
+    acc = dydt[n:]
+    forces(t, y, P, acc, wheel_out, strut_out, calls, False)
     for k in range(n):
         dydt[k] = y[n + k]
 
@@ -444,7 +459,7 @@ def batch_forces(ts, Y, P, acc_out, wheel_out, strut_out):
     """Forces at many states: acc_out (B, n), wheel_out (B, N_WHEEL_ROWS, nw), strut_out (B, N_STRUT_ROWS, ns)."""
     calls = np.zeros(1, dtype=np.int64)
     for b in range(ts.shape[0]):
-        forces(ts[b], Y[b], P, acc_out[b], wheel_out[b], strut_out[b], calls)
+        forces(ts[b], Y[b], P, acc_out[b], wheel_out[b], strut_out[b], calls, True)
 
 
 # Blocks of the tracked-quantity vector (peaks from the solution, see kernels.dopri): station

@@ -25,7 +25,7 @@ import math
 import numpy as np
 from . import njit
 
-from .airframe import N_STRUT_ROWS, N_WHEEL_ROWS, quantities, rhs
+from .airframe import N_STRUT_ROWS, N_WHEEL_ROWS, quantities, rhs, rhs_stage
 from .steppeaks import (C_COLLAPSED, C_EVALS, C_PEAK_EVALS, C_PEAK_SKIPPED, C_PEAK_TIRE_CALLS,  # noqa: F401
                         C_REJECTED, C_STEPS, C_TIRE_CALLS, MEMO_POINTS, N_COUNTS, PEAK_SKIP_SAFETY, PEAK_THETA,
                         V_ROWS, dense, record, track_step)
@@ -177,7 +177,8 @@ def dopri5(t, y, f, h_abs, t_end, rtol, atol, max_step, P, rate, k_sample, n_sam
                     for j in range(s):
                         a += A[s, j] * K[j, k]
                     yi[k] = y[k] + h * a
-                rhs(t + C[s] * h, yi, P, K[s], wbuf, sbuf, calls)
+                # the stages' wheel rows are not read (the step end's FSAL evaluation below is full)
+                rhs_stage(t + C[s] * h, yi, P, K[s], wbuf, sbuf, calls)
                 counts[C_EVALS] += 1
             for k in range(n):
                 a = 0.0

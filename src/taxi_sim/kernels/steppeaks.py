@@ -115,7 +115,7 @@ def record(t, Q, R, pk_val, pk_t, pk_aux, judge, trace, n_trace):
 def _evaluate_point(t, yq, P, acc, wbuf, sbuf, Q, R, counts):
     n = yq.shape[0] // 2
     calls = counts[C_PEAK_TIRE_CALLS:C_PEAK_TIRE_CALLS + 1]
-    forces(t, yq, P, acc, wbuf, sbuf, calls)
+    forces(t, yq, P, acc, wbuf, sbuf, calls, True)
     counts[C_PEAK_EVALS] += 1
     quantities(P, acc, wbuf, sbuf, Q, R)
     return n

@@ -308,7 +308,7 @@ def _sections(px, pz, last, j, x_right, x_s, z_s, inv, rbw, rb2, skip_lo, skip_h
 
 @njit(cache=True, inline="always")
 def pneumatic_one(px, pz, lo, hi, crest, crest_span, trough, tables, hints, w, x_s, z_s, r0, rbw, area_scale, volume_scale,
-                  force_scale, p_abs0, p_amb, p_carcass, max_lost, gamma):
+                  force_scale, p_abs0, p_amb, p_carcass, max_lost, gamma, nearest):
     """One wheel of the pneumatic model on the profile px[lo:hi], pz[lo:hi]; returns the N_ROWS values.
 
     ``px``, ``pz``, ``crest``, ``trough`` and ``tables`` may hold several profiles
@@ -344,6 +344,13 @@ def pneumatic_one(px, pz, lo, hi, crest, crest_span, trough, tables, hints, w, x
     between such vertices is summed by its moments in O(1), and only its
     elements that can hold the nearest point are visited (deflection).  Not
     when a vertex may lie within R_b (bottoming): then every element explicitly.
+
+    ``nearest`` False skips the nearest-distance scans that serve only the deflection (the interior
+    run's elements and, out of contact, the whole window): the DEFLECTION row is then NaN and every
+    other row the same to the bit.  Contact (dmin2 < 1) needs neither: the interior run's vertices
+    are certified inside the circle (R^2 < 1 - ZONE_MARGIN), so the full scan's dmin2 is < 1
+    whenever there is a run, and out of contact the elements beyond the crest cut have R^2 >= 1
+    (REACH_SLACK), so the whole window's dmin2 stays >= 1.
     """
     last = hi - 2
     inv = 1.0 / r0
@@ -376,8 +383,9 @@ def pneumatic_one(px, pz, lo, hi, crest, crest_span, trough, tables, hints, w, x
         av += iav
         au += iau
         lost_int += ilost
-        dmin2 = interior_nearest(px, pz, ka, kb, x_s, z_s, inv, v_max, dmin2)
-    if cut and not dmin2 < 1.0:  # no contact (no sections): the nearest distance over the whole window
+        if nearest:
+            dmin2 = interior_nearest(px, pz, ka, kb, x_s, z_s, inv, v_max, dmin2)
+    if nearest and cut and not dmin2 < 1.0:  # no contact (no sections): the nearest distance over the whole window
         dmin2 = _nearest(px, pz, last, j0, x_s + r0, x_s, z_s, inv)
     area_v = max(area_scale * av, 0.0)  # never negative; rounding at grazing contact
     area_u = area_scale * au
@@ -387,10 +395,11 @@ def pneumatic_one(px, pz, lo, hi, crest, crest_span, trough, tables, hints, w, x
     p_eff = pressure + p_carcass                               # Eq. 22
     fbv = force_scale * fbv_n
     fbu = force_scale * fbu_n
-    contact = dmin2 < 1.0
+    contact = dmin2 < 1.0 or (ka >= 0 and not nearest)  # a run: certified inside (the full scan's dmin2 < 1 too)
     vertical = p_eff * area_v + fbv if contact else 0.0        # Eq. 1
     drag = p_eff * area_u + fbu if contact else 0.0            # Eq. 2
-    return (vertical, drag, pressure, area_v, area_u, lost, fbv, fbu, r0 * (1.0 - math.sqrt(dmin2)),
+    deflection = r0 * (1.0 - math.sqrt(dmin2)) if nearest else math.nan
+    return (vertical, drag, pressure, area_v, area_u, lost, fbv, fbu, deflection,
             1.0 if contact else 0.0, 1.0 if above else 0.0)
 
 
@@ -415,7 +424,7 @@ def pneumatic_kernel(px, pz, xs, zs, R0, rb, area_scale, volume_scale, force_sca
         trough, tables = profile_tables(px, pz, span)
     for w in range(xs.shape[0]):
         r = pneumatic_one(px, pz, 0, px.shape[0], crest, span, trough, tables, hints, 0, xs[w], zs[w], R0[w], rb[w], area_scale[w],
-                          volume_scale[w], force_scale[w], p_abs0[w], p_amb[w], p_carcass[w], max_lost, gamma)
+                          volume_scale[w], force_scale[w], p_abs0[w], p_amb[w], p_carcass[w], max_lost, gamma, True)
         for k in range(N_ROWS):
             out[k, w] = r[k]
 
