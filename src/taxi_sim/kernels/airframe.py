@@ -367,22 +367,24 @@ def stick(A, G, y, acc, strut_out):
     work, flag = G.stick_work, G.stick_flags
     if work.shape[0] != ns + W_ROWS or flag.shape[0] != F_ROWS:  # a Gear built without them
         work, flag = np.zeros((ns + W_ROWS, ns)), np.zeros((F_ROWS, ns), dtype=np.int64)
-    slide, breakout, need, f, b = work[ns + W_SLIDE], work[ns + W_BREAKOUT], work[ns + W_NEED], \
-        work[ns + W_F], work[ns + W_B]
-    idx, state = flag[F_INDEX], flag[F_STATE]
     m = 0
-    for i in range(ns):
-        state[i] = S_FREE
-        f[i] = 0.0
+    for i in range(ns):  # the arrays indexed in place: no row views (reference counts) when none sticks
+        flag[F_STATE, i] = S_FREE
+        work[ns + W_F, i] = 0.0
         sd = strut_out[R_STROKE_RATE, i]
         wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
         if wm == strut_law.WINDOW_IN or (wm == strut_law.WINDOW_STATE and abs(sd) <= strut_law.STICK_VELOCITY):
-            slide[i], breakout[i] = strut_law.friction_levels(i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
-            if breakout[i] > 0.0 or slide[i] > 0.0:
-                state[i] = S_STICK
+            sl, br = strut_law.friction_levels(i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
+            work[ns + W_SLIDE, i] = sl
+            work[ns + W_BREAKOUT, i] = br
+            if br > 0.0 or sl > 0.0:
+                flag[F_STATE, i] = S_STICK
                 m += 1
     if m == 0:
         return
+    slide, breakout, need, f, b = work[ns + W_SLIDE], work[ns + W_BREAKOUT], work[ns + W_NEED], \
+        work[ns + W_F], work[ns + W_B]
+    idx, state = flag[F_INDEX], flag[F_STATE]
     # stroke accelerations without the sticking friction, and what it needs
     for i in range(ns):
         if state[i] == S_STICK:
