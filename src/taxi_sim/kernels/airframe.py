@@ -194,11 +194,9 @@ def aero_loads(A, speed):
 def forces(t, y, P, acc, wheel_out, strut_out, calls, nearest):
     """Accelerations ``acc`` (n,) at (t, y); wheel_out (N_WHEEL_ROWS, nw) and strut_out (N_STRUT_ROWS, ns).
 
-    ``calls[0]`` is incremented once per tire-model call (one per wheel).  ``nearest`` False (the
-    stepper's stage evaluations, whose wheel rows nothing reads) lets the pneumatic tire skip the
-    scans that serve only its deflection: the DEFLECTION row is then NaN, every other output and
-    the accelerations the same to the bit.  A roll with longitudinal loads reads the deflection
-    (the contact height, L5): then every evaluation is full.
+    ``calls[0]`` is incremented once per tire-model call (one per wheel).  ``nearest`` False (a stage
+    evaluation, see :func:`rhs_stage`): the pneumatic tire's deflection row is NaN, all else the same to
+    the bit; a roll with longitudinal loads reads it (the contact height, L5) and is always full.
     """
     A, G, W, L = P.air, P.gear, P.tires, P.roll
     ns = A.T.shape[0]
@@ -374,10 +372,9 @@ def stick(A, G, y, acc, strut_out):
         sd = strut_out[R_STROKE_RATE, i]
         wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
         if wm == strut_law.WINDOW_IN or (wm == strut_law.WINDOW_STATE and abs(sd) <= strut_law.STICK_VELOCITY):
-            sl, br = strut_law.friction_levels(i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
-            work[ns + W_SLIDE, i] = sl
-            work[ns + W_BREAKOUT, i] = br
-            if br > 0.0 or sl > 0.0:
+            work[ns + W_SLIDE, i], work[ns + W_BREAKOUT, i] = strut_law.friction_levels(
+                i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
+            if work[ns + W_BREAKOUT, i] > 0.0 or work[ns + W_SLIDE, i] > 0.0:
                 flag[F_STATE, i] = S_STICK
                 m += 1
     if m == 0:
@@ -448,10 +445,9 @@ def rhs(t, y, P, dydt, wheel_out, strut_out, calls):
 
 @njit(cache=True)
 def rhs_stage(t, y, P, dydt, wheel_out, strut_out, calls):
-    """dy/dt into ``dydt`` for a Runge-Kutta stage: :func:`forces` without the wheels' deflections (NaN rows)."""
+    """dy/dt for a Runge-Kutta stage (the step end's FSAL evaluation is full): no tire deflections (NaN rows)."""
     n = y.shape[0] // 2
-    acc = dydt[n:]
-    forces(t, y, P, acc, wheel_out, strut_out, calls, False)
+    forces(t, y, P, dydt[n:], wheel_out, strut_out, calls, False)
     for k in range(n):
         dydt[k] = y[n + k]
 
