@@ -82,7 +82,7 @@ class Tires(NamedTuple):
     offset_x: np.ndarray          # (n_wheels,) wheel x behind the nose gear [m] (negative aft)
     p_lo: np.ndarray              # (n_wheels,) int64 first vertex of the wheel's profile in px, pz
     p_hi: np.ndarray              # (n_wheels,) int64 one past its last vertex
-    hint: np.ndarray              # (n_wheels,) int64 each wheel's last window start (kernels.tire.window_start)
+    hint: np.ndarray              # (n_wheels,) int64 each wheel's last window start, an index of px (tire.window_start)
     px: np.ndarray                # every profile's vertices, concatenated, level beyond each end
     pz: np.ndarray
     crest: np.ndarray             # kernels.tireprofile.window_crests of each profile (concatenated like px)
@@ -191,10 +191,12 @@ def aero_loads(A, speed):
 
 
 @njit(cache=True)
-def forces(t, y, P, acc, wheel_out, strut_out, calls):
+def forces(t, y, P, acc, wheel_out, strut_out, calls, nearest):
     """Accelerations ``acc`` (n,) at (t, y); wheel_out (N_WHEEL_ROWS, nw) and strut_out (N_STRUT_ROWS, ns).
 
-    ``calls[0]`` is incremented once per tire-model call (one per wheel).
+    ``calls[0]`` is incremented once per tire-model call (one per wheel).  ``nearest`` False (a stage
+    evaluation, see :func:`rhs_stage`): the pneumatic tire's deflection row is NaN, all else the same to
+    the bit; a roll with longitudinal loads reads it (the contact height, L5) and is always full.
     """
     A, G, W, L = P.air, P.gear, P.tires, P.roll
     ns = A.T.shape[0]
@@ -206,6 +208,7 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
     k_seg = segment(M, t)
     accel = M.a[k_seg]
     x_nose, speed = kinematics(M, t)
+    full = nearest or L.kind != LONG_NONE
     for i in range(ns):
         strut_out[R_TIRE_VERTICAL, i] = 0.0
         strut_out[R_TIRE_DRAG, i] = 0.0
@@ -217,15 +220,14 @@ def forces(t, y, P, acc, wheel_out, strut_out, calls):
         i = W.strut[w]
         xw = x_nose + W.offset_x[w]
         zw = y[na + i]
-        px = W.px[W.p_lo[w]:W.p_hi[w]]
-        pz = W.pz[W.p_lo[w]:W.p_hi[w]]
+        lo = W.p_lo[w]  # the wheel's profile in the concatenated arrays (no view made per wheel)
+        hi = W.p_hi[w]
         if W.spring:
-            r = spring_one(px, pz, xw, zw, W.coef[0, w], W.nodes_d[w], W.nodes_f[w], W.slopes[w])
+            r = spring_one(W.px, W.pz, lo, hi, xw, zw, W.coef[0, w], W.nodes_d, W.nodes_f, W.slopes, w)
         else:
-            r = pneumatic_one(px, pz, W.crest[W.p_lo[w]:W.p_hi[w]], W.crest_span, W.trough[W.p_lo[w]:W.p_hi[w]],
-                              W.tables[W.p_lo[w]:W.p_hi[w]], W.hint, w, xw, zw,
+            r = pneumatic_one(W.px, W.pz, lo, hi, W.crest, W.crest_span, W.trough, W.tables, W.hint, w, xw, zw,
                               W.coef[0, w], W.coef[1, w], W.coef[2, w], W.coef[3, w], W.coef[4, w], W.coef[5, w],
-                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma)
+                              W.coef[6, w], W.coef[7, w], W.max_lost, W.gamma, full)
         calls[0] += 1
         for k in range(N_ROWS):
             wheel_out[k, w] = r[k]
@@ -363,22 +365,23 @@ def stick(A, G, y, acc, strut_out):
     work, flag = G.stick_work, G.stick_flags
     if work.shape[0] != ns + W_ROWS or flag.shape[0] != F_ROWS:  # a Gear built without them
         work, flag = np.zeros((ns + W_ROWS, ns)), np.zeros((F_ROWS, ns), dtype=np.int64)
-    slide, breakout, need, f, b = work[ns + W_SLIDE], work[ns + W_BREAKOUT], work[ns + W_NEED], \
-        work[ns + W_F], work[ns + W_B]
-    idx, state = flag[F_INDEX], flag[F_STATE]
     m = 0
-    for i in range(ns):
-        state[i] = S_FREE
-        f[i] = 0.0
+    for i in range(ns):  # the arrays indexed in place: no row views (reference counts) when none sticks
+        flag[F_STATE, i] = S_FREE
+        work[ns + W_F, i] = 0.0
         sd = strut_out[R_STROKE_RATE, i]
         wm = G.window[i] if G.window.shape[0] == ns else strut_law.WINDOW_STATE
         if wm == strut_law.WINDOW_IN or (wm == strut_law.WINDOW_STATE and abs(sd) <= strut_law.STICK_VELOCITY):
-            slide[i], breakout[i] = strut_law.friction_levels(i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
-            if breakout[i] > 0.0 or slide[i] > 0.0:
-                state[i] = S_STICK
+            work[ns + W_SLIDE, i], work[ns + W_BREAKOUT, i] = strut_law.friction_levels(
+                i, strut_out[R_STROKE, i], strut_out[R_TIRE_DRAG, i], SP)
+            if work[ns + W_BREAKOUT, i] > 0.0 or work[ns + W_SLIDE, i] > 0.0:
+                flag[F_STATE, i] = S_STICK
                 m += 1
     if m == 0:
         return
+    slide, breakout, need, f, b = work[ns + W_SLIDE], work[ns + W_BREAKOUT], work[ns + W_NEED], \
+        work[ns + W_F], work[ns + W_B]
+    idx, state = flag[F_INDEX], flag[F_STATE]
     # stroke accelerations without the sticking friction, and what it needs
     for i in range(ns):
         if state[i] == S_STICK:
@@ -432,10 +435,19 @@ def stick(A, G, y, acc, strut_out):
 
 @njit(cache=True)
 def rhs(t, y, P, dydt, wheel_out, strut_out, calls):
-    """dy/dt into ``dydt``."""
+    """dy/dt into ``dydt`` (every output of ``wheel_out`` and ``strut_out`` too)."""
     n = y.shape[0] // 2
     acc = dydt[n:]
-    forces(t, y, P, acc, wheel_out, strut_out, calls)
+    forces(t, y, P, acc, wheel_out, strut_out, calls, True)
+    for k in range(n):
+        dydt[k] = y[n + k]
+
+
+@njit(cache=True)
+def rhs_stage(t, y, P, dydt, wheel_out, strut_out, calls):
+    """dy/dt for a Runge-Kutta stage (the step end's FSAL evaluation is full): no tire deflections (NaN rows)."""
+    n = y.shape[0] // 2
+    forces(t, y, P, dydt[n:], wheel_out, strut_out, calls, False)
     for k in range(n):
         dydt[k] = y[n + k]
 
@@ -445,7 +457,7 @@ def batch_forces(ts, Y, P, acc_out, wheel_out, strut_out):
     """Forces at many states: acc_out (B, n), wheel_out (B, N_WHEEL_ROWS, nw), strut_out (B, N_STRUT_ROWS, ns)."""
     calls = np.zeros(1, dtype=np.int64)
     for b in range(ts.shape[0]):
-        forces(ts[b], Y[b], P, acc_out[b], wheel_out[b], strut_out[b], calls)
+        forces(ts[b], Y[b], P, acc_out[b], wheel_out[b], strut_out[b], calls, True)
 
 
 # Blocks of the tracked-quantity vector (peaks from the solution, see kernels.dopri): station
